@@ -1,10 +1,14 @@
 // Oracles for the fast CPU force loop: it visits the same pairs in the same
-// order and calls the same pair functions as the reference loop, so its
-// rates, and whole runs, must equal the reference's to the last bit (a
-// tolerance of zero: any missed, doubled or reordered pair shows).
+// order and calls the same pair functions as the reference loop, in the same
+// pair precision, so its rates, and whole runs, must equal the reference's
+// to the last bit (a tolerance of zero: any missed, doubled or reordered pair
+// shows). And the mixed precision (float pair terms) against the double
+// reference, the unoptimised path: whole runs agree within what float
+// rounding explains, far below the SPH error.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -61,6 +65,9 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
   s.density_diffusion_value = 0.1;
   PhysicsParams<D> params = make_physics_params<D>(s);
   params.mirror_y0 = mirror;
+  for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed}) {
+  SCOPED_TRACE(precision == PairPrecision::Double ? "double pair terms" : "mixed pair terms");
+  params.pair_precision = precision;
   const ParticleArrays<D> initial = jittered_block<D>(D == 2 ? 50 : 14, 3, s.dp);
   Vec<D> lo, hi;
   for (int a = 0; a < D; ++a) {
@@ -94,6 +101,7 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
       ASSERT_EQ(a.density_rate[k], b.density_rate[k]) << "k " << k;
     }
     EXPECT_GT(rr.max_acceleration, 20.0);  // not vacuous: the random state gives large forces
+  }
   }
 }
 
@@ -154,11 +162,12 @@ TEST(FastLoop, VectorRowFilterEqualsScalar2D) { expect_same_row_lists<2>(); }
 TEST(FastLoop, VectorRowFilterEqualsScalar3D) { expect_same_row_lists<3>(); }
 
 /// The benchmark dam break (coarse) run with each loop: positions, velocities
-/// and densities after some steps, bit for bit.
-void expect_same_run(const char* scheme, int steps) {
+/// and densities after some steps, bit for bit, in each pair precision.
+void expect_same_run(const char* scheme, int steps, PairPrecision precision) {
   CaseSpec spec = read_case_text(benchmark_case_xml(scheme), "bench-dambreak3d.xml", 0.03);
   const InitialParticles initial = build_particles(spec);
-  const SolverSettings settings = resolve_settings(spec, initial);
+  SolverSettings settings = resolve_settings(spec, initial);
+  settings.pair_precision = static_cast<int>(precision);
   const CpuForceLoop saved = default_cpu_force_loop();
   set_default_cpu_force_loop(CpuForceLoop::Reference);
   Simulation<3> reference(settings, initial, "cpu");
@@ -186,9 +195,79 @@ void expect_same_run(const char* scheme, int steps) {
   EXPECT_GT(max_speed, 0.05);  // the column has started to fall
 }
 
-TEST(FastLoop, DamBreakRunEqualsReferenceVerletCubic) { expect_same_run("verlet-cubic", 60); }
+TEST(FastLoop, DamBreakRunEqualsReferenceVerletCubic) {
+  expect_same_run("verlet-cubic", 60, PairPrecision::Double);
+  expect_same_run("verlet-cubic", 60, PairPrecision::Mixed);
+}
 TEST(FastLoop, DamBreakRunEqualsReferenceSymplecticWendland) {
-  expect_same_run("symplectic-wendland", 30);
+  expect_same_run("symplectic-wendland", 30, PairPrecision::Double);
+  expect_same_run("symplectic-wendland", 30, PairPrecision::Mixed);
+}
+
+/// The regression outputs of the default path (fast loop, mixed precision)
+/// against the unoptimised one (reference loop, double pair terms): the
+/// benchmark dam break at dp = 0.03 m run to t = 0.2 s (the column is
+/// collapsing, the front at 0.6 m, 2 m/s), every fluid particle and the front.
+void expect_mixed_run_matches_double(const char* scheme) {
+  CaseSpec spec = read_case_text(benchmark_case_xml(scheme), "bench-dambreak3d.xml", 0.03);
+  const InitialParticles initial = build_particles(spec);
+  SolverSettings settings = resolve_settings(spec, initial);
+  const CpuForceLoop saved = default_cpu_force_loop();
+  settings.pair_precision = static_cast<int>(PairPrecision::Double);
+  set_default_cpu_force_loop(CpuForceLoop::Reference);
+  Simulation<3> reference(settings, initial, "cpu");
+  settings.pair_precision = static_cast<int>(PairPrecision::Mixed);
+  set_default_cpu_force_loop(CpuForceLoop::Fast);
+  Simulation<3> fast(settings, initial, "cpu");
+  set_default_cpu_force_loop(saved);
+  const double t_end = 0.2;
+  while (reference.counters().time < t_end) reference.step();
+  while (fast.counters().time < t_end) fast.step();
+  const ParticleArrays<3>& a = fast.particles();
+  const ParticleArrays<3>& b = reference.particles();
+  ASSERT_EQ(a.size(), b.size());
+  // By id (the two runs sort alike only while they agree to the bit).
+  std::vector<std::size_t> at(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) at[b.id[k]] = k;
+  double max_dx = 0, max_dv = 0, max_drho = 0, front_a = -1e9, front_b = -1e9, max_speed = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::size_t m = at[a.id[k]];
+    if (a.kind[k] != ParticleKind::Fluid) continue;
+    max_dx = std::max(max_dx, norm(a.position[k] - b.position[m]));
+    max_dv = std::max(max_dv, norm(a.velocity[k] - b.velocity[m]));
+    max_drho = std::max(max_drho, std::abs(a.density[k] - b.density[m]));
+    front_a = std::max(front_a, a.position[k][0]);
+    front_b = std::max(front_b, b.position[m][0]);
+    max_speed = std::max(max_speed, norm(b.velocity[m]));
+  }
+  // The rates differ by float rounding (a few 1e-7 of their terms' sizes,
+  // ForceLoop.EqualsBruteForce*), and a dam break amplifies a perturbation as
+  // it runs, so the two runs part slowly. Measured when written (t = 0.2 s,
+  // this machine): positions 4.6e-8 m (1.5e-6 dp), velocities 1.2e-6 m/s
+  // (6.6e-7 of the largest speed), densities 3.0e-5 kg/m3 (at t = 0.3 s
+  // 6.7e-8 m, 7.3e-6 m/s, 1.1e-4 kg/m3). The bounds leave a factor ~20-150
+  // for other compilers' rounding and the growth of the perturbation:
+  // positions 3e-5 dp, velocities 1e-4 of the largest speed,
+  // densities 5e-3 kg/m3 (5e-6 relative), the front 3e-5 dp. They are 4-5
+  // orders of magnitude below the method's own error at this dp (of order dp
+  // in the front, percents in velocity), and a missed or wrong pair term
+  // would exceed them within a step.
+  std::printf("    mixed vs double at t = %.3f s: max |dx| %.3g m, max |dv| %.3g m/s (max speed %.3g), "
+              "max |drho| %.3g kg/m3, front %.4f vs %.4f m\n",
+              fast.counters().time, max_dx, max_dv, max_speed, max_drho, front_a, front_b);
+  EXPECT_GT(max_speed, 1.0);  // not vacuous: the column is collapsing
+  EXPECT_LT(max_dx, 3e-5 * settings.dp);
+  EXPECT_LT(max_dv, 1e-4 * max_speed);
+  EXPECT_LT(max_drho, 5e-3);
+  EXPECT_LT(std::abs(front_a - front_b), 3e-5 * settings.dp);
+  EXPECT_GT(max_dx, 0.0);  // the runs did differ: the mixed path ran
+}
+
+TEST(FastLoop, MixedPrecisionRunMatchesDoubleVerletCubic) {
+  expect_mixed_run_matches_double("verlet-cubic");
+}
+TEST(FastLoop, MixedPrecisionRunMatchesDoubleSymplecticWendland) {
+  expect_mixed_run_matches_double("symplectic-wendland");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "backends/cpu/cpu_backend.hpp"
@@ -57,12 +58,21 @@ ParticleArrays<D> random_block(std::size_t per_axis, unsigned seed) {
   return p;
 }
 
+/// The rates by an O(N^2) loop over all pairs in double, and for each
+/// particle the sums of the magnitudes of its pair terms (acc_abs per
+/// component, drho_abs), the scale of the round-off of a sum in float: the
+/// diffusion term's magnitude is taken with |rho_a - rho_b| + |rho^H_ab|,
+/// the two parts that cancel in psi.
 template <int D, class Kernel>
 void brute_force(const ParticleArrays<D>& p, const PhysicsParams<D>& params, const Kernel& k,
-                 std::vector<Vec<D>>& acc, std::vector<Real>& drho) {
+                 std::vector<Vec<D>>& acc, std::vector<Real>& drho, std::vector<Vec<D>>& acc_abs,
+                 std::vector<Real>& drho_abs) {
   const std::size_t n = p.size();
   acc.assign(n, Vec<D>::zero());
   drho.assign(n, 0);
+  acc_abs.assign(n, Vec<D>::zero());
+  drho_abs.assign(n, 0);
+  const PairConstants<D, Real> c = pair_constants<Real>(params);
   for (std::size_t i = 0; i < n; ++i) {
     Rates<D> r = zero_rates<D>();
     const auto side = [&](std::size_t j) {
@@ -75,12 +85,26 @@ void brute_force(const ParticleArrays<D>& p, const PhysicsParams<D>& params, con
       const Real r2 = norm2(rab);
       if (r2 >= 4 * params.h * params.h) continue;
       const bool jf = p.kind[j] == ParticleKind::Fluid;
+      const Real f = k.gradient_factor(std::sqrt(r2));
       if (p.kind[i] == ParticleKind::Fluid) {
-        add_fluid_pair(params, k.gradient_factor(std::sqrt(r2)), rab, r2, side(i), side(j),
-                       jf ? params.mass_fluid : params.mass_bound, jf, r);
+        const Real mass_b = jf ? params.mass_fluid : params.mass_bound;
+        add_fluid_pair(params, f, rab, r2, side(i), side(j), mass_b, jf, r);
+        const PairInput<D, Real> in = pair_input<Real>(rab, side(i), side(j));
+        const FluidPairTerms<D> t = fluid_pair_terms<D>(c, f, in, mass_b, jf);
+        for (int a = 0; a < D; ++a)
+          acc_abs[i][a] += std::abs(t.pressure_viscous[a]) + std::abs(t.laminar[a]);
+        drho_abs[i] += std::abs(t.continuity);
+        if (params.diffusion != DensityDiffusion::None && jf) {
+          const Real hydro = params.diffusion == DensityDiffusion::MolteniColagrossi
+                                 ? 0
+                                 : hydrostatic_density_difference<D>(params.gravity, rab, params.eos);
+          drho_abs[i] += std::abs(density_diffusion_term(
+              c.delta_h_c0, std::abs(in.rho_diff) + std::abs(hydro), f * r2, r2, c.eta2, mass_b,
+              in.rho_b));
+        }
       } else if (jf) {
-        add_boundary_pair(params, k.gradient_factor(std::sqrt(r2)), rab, r2, p.velocity[i],
-                          p.velocity[j], params.mass_fluid, r);
+        add_boundary_pair(params, f, rab, r2, p.velocity[i], p.velocity[j], params.mass_fluid, r);
+        drho_abs[i] += std::abs(params.mass_fluid * f * dot(p.velocity[i] - p.velocity[j], rab));
       }
     }
     const bool fluid = p.kind[i] == ParticleKind::Fluid;
@@ -91,37 +115,63 @@ void brute_force(const ParticleArrays<D>& p, const PhysicsParams<D>& params, con
 
 template <int D>
 void compare_with_brute_force(int kernel, int viscosity, int diffusion) {
-  const PhysicsParams<D> params = test_params<D>(kernel, viscosity, diffusion);
+  const PhysicsParams<D> base = test_params<D>(kernel, viscosity, diffusion);
   ParticleArrays<D> initial = random_block<D>(D == 2 ? 40 : 12, 7);
-  std::vector<Vec<D>> acc;
-  std::vector<Real> drho;
-  if (kernel == 1) brute_force(initial, params, CubicSpline<D>::make(params.h), acc, drho);
-  else brute_force(initial, params, WendlandC2<D>::make(params.h), acc, drho);
+  std::vector<Vec<D>> acc, acc_abs;
+  std::vector<Real> drho, drho_abs;
+  if (kernel == 1)
+    brute_force(initial, base, CubicSpline<D>::make(base.h), acc, drho, acc_abs, drho_abs);
+  else
+    brute_force(initial, base, WendlandC2<D>::make(base.h), acc, drho, acc_abs, drho_abs);
 
   Vec<D> lo, hi;
   for (int a = 0; a < D; ++a) {
     lo[a] = -0.05;
     hi[a] = 0.5;
   }
+  for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed}) {
+  SCOPED_TRACE(precision == PairPrecision::Double ? "double pair terms" : "mixed pair terms");
+  PhysicsParams<D> params = base;
+  params.pair_precision = precision;
   for (int reach : {1, 2}) {  // cells of 2h and of h
   SCOPED_TRACE(reach == 1 ? "cells of 2h" : "cells of h");
   CpuBackend<D> backend(initial);
   backend.sort(make_grid_shape<D>(lo, hi, 2 * params.h, reach));
   backend.compute_rates(params);
   const ParticleArrays<D>& p = backend.host_particles();
-  // The sums run over the same pairs in another order, so they agree to
-  // round-off: accelerations here are ~1e2-1e3 m/s2 and density rates
+  // Double: the sums run over the same pairs in another order, so they agree
+  // to round-off: accelerations here are ~1e2-1e3 m/s2 and density rates
   // ~1e4-1e5 kg/m3/s (1 % density noise, 0.5 m/s velocity noise at h ~ 0.02 m);
   // double sums of ~100 terms err by ~1e-14 relative, so 1e-9 m/s2 and
   // 1e-7 kg/m3/s (1e-12 relative) catch any missed or doubled pair.
-  double max_acc = 0;
+  // Mixed: each pair's inputs are rounded to float (relative error u =
+  // 2^-24 each) and its terms take at most ~40 float operations (the
+  // Fourtakas term the longest: distance, kernel, the 8-term series of
+  // rho^H, psi, the quotient), each adding at most u of the magnitudes
+  // involved; the double sum adds nothing at this scale. So a rate errs by
+  // at most ~40 u times the sum of its terms' magnitudes; 64 u is the
+  // bound, far below any pair's own size (a missed pair is ~1e-2 of the sum).
+  constexpr Real u = 5.9604644775390625e-08;  // 2^-24
+  Real worst = 0;  // the largest error in units of u times the magnitudes
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::uint32_t id = p.id[k];
-    for (int a = 0; a < D; ++a) ASSERT_NEAR(p.acceleration[k][a], acc[id][a], 1e-9) << "id " << id;
-    ASSERT_NEAR(p.density_rate[k], drho[id], 1e-7) << "id " << id;
-    max_acc = std::max(max_acc, norm(acc[id]));
+    for (int a = 0; a < D; ++a) {
+      const Real tol = precision == PairPrecision::Double ? 1e-9 : 64 * u * acc_abs[id][a];
+      ASSERT_NEAR(p.acceleration[k][a], acc[id][a], tol) << "id " << id;
+      worst = std::max(worst, std::abs(p.acceleration[k][a] - acc[id][a]) / (u * acc_abs[id][a]));
+    }
+    const Real tol = precision == PairPrecision::Double ? 1e-7 : 64 * u * drho_abs[id];
+    ASSERT_NEAR(p.density_rate[k], drho[id], tol) << "id " << id;
+    worst = std::max(worst, std::abs(p.density_rate[k] - drho[id]) / (u * drho_abs[id]));
   }
+  // Mixed: the float path did run (its error is visible) and stays within
+  // the bound (measured: a few u).
+  if (precision == PairPrecision::Mixed) EXPECT_GT(worst, 0.01);
+  std::printf("    worst error %.3g u of the terms' magnitudes\n", worst);
+  double max_acc = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) max_acc = std::max(max_acc, norm(acc[p.id[k]]));
   EXPECT_GT(max_acc, 20.0);  // not vacuous: the random state does produce large forces
+  }
   }
 }
 

@@ -50,6 +50,13 @@ SolverSettings settings_for(double dp, bool symmetry) {
   s.dt_ini = s.h / s.speed_of_sound;
   s.dt_min = 0.05 * s.h / s.speed_of_sound;
   s.symmetry = symmetry;
+  // Double pair terms: these tests check the mirror to round-off, and with
+  // float pair terms a difference of 1e-16 m between the runs can flip the
+  // float rounding of a pair's r_ab (a step of 1e-7 relative) and so grow
+  // to ~1e-11 m in a few hundred steps. The mixed-precision loop's mirrored
+  // pairs are checked against the reference loop bit for bit
+  // (FastLoop.EqualsReference3DWendlandFourtakasFullMirror).
+  s.pair_precision = static_cast<int>(PairPrecision::Double);
   return s;
 }
 

@@ -101,6 +101,7 @@ int bench_job(const BenchOptions& o) {
       const InitialParticles initial = build_particles(spec);
       SolverSettings settings = resolve_settings(spec, initial);
       settings.cell_reach = o.cells == "h" ? 2 : (o.cells == "2h" ? 1 : 0);
+      settings.pair_precision = o.precision == "double" ? 1 : 2;
       std::vector<BenchRun> runs;
       for (int k = 0; k < o.repeat; ++k)
         runs.push_back(settings.dimension == 2 ? run_once<2>(o, settings, initial)
@@ -118,11 +119,11 @@ int bench_job(const BenchOptions& o) {
       const double other = r.wall - r.phases.neighbours - r.phases.forces - r.phases.integration;
       fmt::print("          per phase, ms/step (ns/particle-step): neighbour build {:.3f} ({:.0f}), "
                  "forces {:.3f} ({:.0f}), integration {:.3f} ({:.0f}), output none in bench, "
-                 "other {:.3f} ({:.0f}); cells of {}\n",
+                 "other {:.3f} ({:.0f}); cells of {}, {} pair terms\n",
                  per_step * r.phases.neighbours, ns * r.phases.neighbours,
                  per_step * r.phases.forces, ns * r.phases.forces,
                  per_step * r.phases.integration, ns * r.phases.integration, per_step * other,
-                 ns * other, r.cell_reach == 2 ? "h" : "2h");
+                 ns * other, r.cell_reach == 2 ? "h" : "2h", o.precision);
       if (runs.size() > 1)
         fmt::print("          runs: wall min {:.2f} s, median {:.2f} s, max {:.2f} s\n",
                    runs.front().wall, r.wall, runs.back().wall);

@@ -21,6 +21,7 @@ struct RunOptions {
   double tmax = 0;         // > 0 overrides TimeMax
   int threads = 0;         // 0: OpenMP default
   std::string backend = "cpu";
+  std::string precision = "mixed";  // pair terms: mixed (float on double differences) or double
   bool overwrite = false;
   bool resume = false;     // continue the run in output_dir from its checkpoint
   bool quiet = false;      // no progress output on the terminal
@@ -36,6 +37,7 @@ struct BenchOptions {
   std::string scheme = "verlet-cubic";  // or "symplectic-wendland"
   int repeat = 1;  // timed runs per resolution; the median run is reported
   std::string cells = "auto";  // neighbour cells: auto, 2h or h
+  std::string precision = "mixed";  // pair terms: mixed or double
 };
 
 struct IsosurfaceOptions {

@@ -250,6 +250,7 @@ std::map<std::string, std::string> options_meta(const RunOptions& o, double dp) 
   return {{"dp_override", fmt::format("{:.17g}", dp)},
           {"tmax_override", fmt::format("{:.17g}", o.tmax)},
           {"backend", o.backend},
+          {"pair_precision", o.precision},
           {"version", DAMSPH_VERSION},
           {"git_hash", DAMSPH_GIT_HASH}};
 }
@@ -298,6 +299,9 @@ int run_job(const RunOptions& options) {
       o.dp = std::stod(checkpoint.strings.at("dp_override"));
       if (o.tmax <= 0) o.tmax = std::stod(checkpoint.strings.at("tmax_override"));
       o.backend = checkpoint.strings.at("backend");
+      // Checkpoints from before the option ran their pair terms in double.
+      const auto precision = checkpoint.strings.find("pair_precision");
+      o.precision = precision == checkpoint.strings.end() ? "double" : precision->second;
     }
     // A backend that cannot run here fails before anything is created.
     if (o.backend == "cuda") {
@@ -308,6 +312,7 @@ int run_job(const RunOptions& options) {
     const InitialParticles initial = build_particles(spec, &spec.warnings);
     SolverSettings settings = resolve_settings(spec, initial);
     if (o.tmax > 0) settings.time_max = o.tmax;
+    settings.pair_precision = o.precision == "double" ? 1 : 2;
     if (!o.resume) dir = std::make_unique<RunDirectory>(RunDirectory::create(o.output_dir, o.overwrite));
 
     RunLog log(dir->log(), o.quiet ? nullptr : &std::cout);

@@ -34,6 +34,7 @@ KeyValues settings_as_key_values(const SolverSettings& s) {
       {"RhopOutMax", num(s.rho_out_max)},
       {"PartsOutMax", num(s.parts_out_max)},
       {"Symmetry", s.symmetry ? "1 (plane y = 0)" : "0"},
+      {"PairPrecision", s.pair_precision == 1 ? "double" : "mixed (float pair terms on double differences)"},
       {"domain_min", fmt::format("{} {} {}", s.domain_min[0], s.domain_min[1], s.domain_min[2])},
       {"domain_max", fmt::format("{} {} {}", s.domain_max[0], s.domain_max[1], s.domain_max[2])},
       {"motions", num(static_cast<double>(s.motions.size()))},

@@ -59,11 +59,15 @@ DAMSPH_HD inline void neighbour_image(const Vec<D>* position, const Vec<D>* velo
   }
 }
 
+/// The rates of particle i. The pair terms are evaluated in the kernel's
+/// scalar (Kernel::Scalar, with c the constants in it: pair_constants of
+/// params); the neighbour test and the sums are double.
 template <int D, class Kernel>
-DAMSPH_HD inline ParticleRates<D> particle_rates(const RatesInput<D>& p, const CellGridShape<D>& shape,
-                                                 const std::uint32_t* begin,
-                                                 const PhysicsParams<D>& params, const Kernel& kernel,
-                                                 std::uint32_t i) {
+DAMSPH_HD inline ParticleRates<D> particle_rates(
+    const RatesInput<D>& p, const CellGridShape<D>& shape, const std::uint32_t* begin,
+    const PhysicsParams<D>& params, const PairConstants<D, typename Kernel::Scalar>& c,
+    const Kernel& kernel, std::uint32_t i) {
+  using T = typename Kernel::Scalar;
   const Real support2 = 4 * params.h * params.h;
   const Vec<D> ri = p.position[i];
   Rates<D> rates = zero_rates<D>();
@@ -89,9 +93,9 @@ DAMSPH_HD inline ParticleRates<D> particle_rates(const RatesInput<D>& p, const C
       const bool j_fluid = p.kind[j] == ParticleKind::Fluid;
       const PairSide<D> b{vj, p.density[j], p.pressure ? p.pressure[j] : Real(0), p.sound_speed[j],
                           p.pressure_term[j]};
-      const Real mass_b = j_fluid ? params.mass_fluid : params.mass_bound;
-      add_fluid_pair(params, kernel.gradient_factor(std::sqrt(r2)), rab, r2, a, b, mass_b, j_fluid,
-                     rates);
+      const PairInput<D, T> in = pair_input<T>(rab, a, b);
+      const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
+      add_fluid_pair(c, kernel.gradient_factor(std::sqrt(in.r2)), in, mass_b, j_fluid, rates);
     };
     for_each_candidate<D>(shape, begin, ri, [&](std::uint32_t j) { visit(j, false); });
     if (mirror_pass)
@@ -110,8 +114,10 @@ DAMSPH_HD inline ParticleRates<D> particle_rates(const RatesInput<D>& p, const C
       const Vec<D> rab = ri - xj;
       const Real r2 = norm2(rab);
       if (r2 >= support2 || r2 == 0) return;
-      add_boundary_pair(params, kernel.gradient_factor(std::sqrt(r2)), rab, r2, va, vj,
-                        params.mass_fluid, rates);
+      const Vec<D, T> rab_t = vec_cast<T>(rab);
+      const T r2_t = norm2(rab_t);
+      add_boundary_pair(c, kernel.gradient_factor(std::sqrt(r2_t)), rab_t, r2_t,
+                        vec_cast<T>(va - vj), c.mass_fluid, rates);
     };
     for_each_candidate<D>(shape, begin, ri, [&](std::uint32_t j) { visit(j, false); });
     if (mirror_pass)

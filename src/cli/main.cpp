@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: OMP_NUM_THREADS, else all cores)")->check(CLI::PositiveNumber);
   run_cmd->add_option("--backend", run.backend, "Backend: cpu (default) or cuda (needs a CUDA build and a GPU)")
       ->check(CLI::IsMember({"cpu", "cuda"}));
+  run_cmd->add_option("--precision", run.precision,
+                      "Pair terms: mixed (default: float arithmetic on differences formed in double; "
+                      "state, neighbour test and sums double) or double")
+      ->check(CLI::IsMember({"mixed", "double"}));
   run_cmd->add_flag("--overwrite", run.overwrite, "Allow writing into a non-empty directory");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress bar");
 
@@ -52,6 +56,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bench_cmd->add_option("--cells", bench.cells, "Neighbour cells: auto (the solver's choice: h unless the "
                         "domain is sparse), 2h or h")->check(CLI::IsMember({"auto", "2h", "h"}));
+  bench_cmd->add_option("--precision", bench.precision, "Pair terms: mixed (default) or double")
+      ->check(CLI::IsMember({"mixed", "double"}));
   bench_cmd->add_option("--scheme", bench.scheme, "verlet-cubic (DualSPHysics' example settings) or symplectic-wendland")
       ->check(CLI::IsMember({"verlet-cubic", "symplectic-wendland"}));
 

@@ -18,14 +18,21 @@ enum class DensityDiffusion { None = 0, MolteniColagrossi = 1, Fourtakas = 2, Fo
 /// With g pointing down, g.r_ab = |g| (z_b - z_a): the deeper particle has
 /// the larger hydrostatic density. The argument is small (|r_ab| < 2h, so
 /// |rho0 g.r_ab / B| < 2 gamma |g| h / c0^2, below 0.01 for a dam break) and
-/// TaitEos::density_increment evaluates it without pow() there.
+/// TaitIncrement evaluates it without pow() there.
 /// SeriesOnly: the caller knows |rho0 g.r_ab / B| < 0.02 for every pair
 /// (hydrostatic_series_valid below) and skips the range test.
-template <int D, bool SeriesOnly = false>
-DAMSPH_HD inline Real hydrostatic_density_difference(const Vec<D>& gravity, const Vec<D>& rab,
-                                                     const TaitEos& eos) {
-  if constexpr (SeriesOnly) return eos.density_increment_series(eos.rho0 * dot(gravity, rab));
-  return eos.density_increment(eos.rho0 * dot(gravity, rab));
+template <int D, bool SeriesOnly = false, class T>
+DAMSPH_HD inline T hydrostatic_density_difference(const Vec<D, T>& gravity, const Vec<D, T>& rab,
+                                                  const TaitIncrement<T>& tait) {
+  if constexpr (SeriesOnly) return tait.by_series(tait.rho0 * dot(gravity, rab));
+  return tait(tait.rho0 * dot(gravity, rab));
+}
+
+/// The same in double from the equation of state (tests, one-off callers).
+template <int D>
+inline Real hydrostatic_density_difference(const Vec<D>& gravity, const Vec<D>& rab,
+                                           const TaitEos& eos) {
+  return hydrostatic_density_difference<D>(gravity, rab, TaitIncrement<Real>::from(eos));
 }
 
 /// True when |rho0 g.r_ab / B| < 0.02 for every |r_ab| < support: the bound
@@ -42,8 +49,9 @@ inline bool hydrostatic_series_valid(const Vec<D>& gravity, Real support, const 
 /// hydrostatic part rho^H_ab (Fourtakas et al. 2019). This is the SPH Laplacian
 /// of density (or of its dynamic part) scaled by delta h c0; r.gradW < 0 makes
 /// it diffusive.
-DAMSPH_HD inline Real density_diffusion_term(Real delta_h_c0, Real psi, Real r_dot_gradw, Real r2,
-                                             Real eta2, Real mass_b, Real rho_b) {
+template <class T>
+DAMSPH_HD inline T density_diffusion_term(T delta_h_c0, T psi, T r_dot_gradw, T r2, T eta2, T mass_b,
+                                          T rho_b) {
   return 2 * delta_h_c0 * psi * r_dot_gradw / (r2 + eta2) * mass_b / rho_b;
 }
 

@@ -17,7 +17,7 @@ struct TaitEos {
   Real gamma;  // polytropic exponent (7 for water)
   Real c0;     // speed of sound at rho0 (m/s)
   Real b;      // B = c0^2 rho0 / gamma (Pa)
-  Real series[kSeriesTerms];  // C(1/gamma, k), k = 1..8, for density_increment()
+  Real series[kSeriesTerms];  // C(1/gamma, k), k = 1..8, for TaitIncrement
 
   static TaitEos make(Real rho0, Real gamma, Real c0) {
     TaitEos e{rho0, gamma, c0, c0 * c0 * rho0 / gamma, {}};
@@ -26,24 +26,6 @@ struct TaitEos {
     e.series[0] = a;
     for (int k = 1; k < kSeriesTerms; ++k) e.series[k] = e.series[k - 1] * (a - k) / (k + 1);
     return e;
-  }
-  /// density(p) - rho0 = rho0 [ (1 + p/B)^(1/gamma) - 1 ], accurate also for
-  /// tiny p (no cancellation). For |p/B| < 0.02 by the binomial series to
-  /// the 8th power: truncation below |p/B|^9 < 1e-15 (relative to rho0), at
-  /// round-off, and no pow(); otherwise by pow().
-  DAMSPH_HD Real density_increment(Real p) const {
-    const Real x = p / b;
-    if (x > Real(-0.02) && x < Real(0.02)) return density_increment_series(p);
-    return rho0 * (std::pow(1 + x, 1 / gamma) - 1);
-  }
-  /// The binomial series of density_increment() alone, valid for
-  /// |p / B| < 0.02 (a caller that can bound |p| below 0.02 B uses it to keep
-  /// a loop free of branches and calls).
-  DAMSPH_HD Real density_increment_series(Real p) const {
-    const Real x = p / b;
-    Real sum = series[kSeriesTerms - 1];
-    for (int k = kSeriesTerms - 2; k >= 0; --k) sum = series[k] + x * sum;
-    return rho0 * x * sum;
   }
   DAMSPH_HD Real pressure(Real rho) const {
     return b * (std::pow(rho / rho0, gamma) - 1);
@@ -54,6 +36,39 @@ struct TaitEos {
   }
   DAMSPH_HD Real sound_speed(Real rho) const {
     return c0 * std::pow(rho / rho0, (gamma - 1) / 2);
+  }
+};
+
+/// density(p) - rho0 = rho0 [ (1 + p/B)^(1/gamma) - 1 ] of a TaitEos, in the
+/// scalar T of a pair loop (the constants rounded once to T), accurate also
+/// for tiny p (no cancellation): for |p/B| < 0.02 by the binomial series to
+/// the 8th power (truncation below |p/B|^9 < 1e-15 relative to rho0, at
+/// round-off, and no pow()), otherwise by pow().
+template <class T>
+struct TaitIncrement {
+  T rho0, b, inv_gamma;
+  T series[TaitEos::kSeriesTerms];
+
+  static TaitIncrement from(const TaitEos& e) {
+    TaitIncrement t;
+    t.rho0 = static_cast<T>(e.rho0);
+    t.b = static_cast<T>(e.b);
+    t.inv_gamma = static_cast<T>(1 / e.gamma);
+    for (int k = 0; k < TaitEos::kSeriesTerms; ++k) t.series[k] = static_cast<T>(e.series[k]);
+    return t;
+  }
+  DAMSPH_HD T operator()(T p) const {
+    const T x = p / b;
+    if (x > T(-0.02) && x < T(0.02)) return by_series(p);
+    return rho0 * (std::pow(1 + x, inv_gamma) - 1);
+  }
+  /// The series alone, valid for |p / B| < 0.02 (a caller that can bound |p|
+  /// below 0.02 B uses it to keep a loop free of branches and calls).
+  DAMSPH_HD T by_series(T p) const {
+    const T x = p / b;
+    T sum = series[TaitEos::kSeriesTerms - 1];
+    for (int k = TaitEos::kSeriesTerms - 2; k >= 0; --k) sum = series[k] + x * sum;
+    return rho0 * x * sum;
   }
 };
 

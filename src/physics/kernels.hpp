@@ -21,29 +21,30 @@ enum class KernelType { CubicSpline = 1, WendlandC2 = 2 };
 ///   alpha_D = 7/(4 pi h^2) in 2D, 21/(16 pi h^3) in 3D.
 /// (The seed's eq. 5.3 lost the (2q+1) factor.)
 /// dW/dr = alpha_D/h * (-5 q)(1 - q/2)^3, so F = -5 alpha_D/h^2 (1 - q/2)^3.
-template <int D>
+template <int D, class T = Real>
 struct WendlandC2 {
-  Real inv_h;
-  Real alpha;  // alpha_D
+  using Scalar = T;
+  T inv_h;
+  T alpha;  // alpha_D
 
   static WendlandC2 make(Real h) {
     WendlandC2 k;
-    k.inv_h = 1 / h;
-    k.alpha = (D == 2) ? 7 / (4 * kPi * h * h) : 21 / (16 * kPi * h * h * h);
+    k.inv_h = static_cast<T>(1 / h);
+    k.alpha = static_cast<T>((D == 2) ? 7 / (4 * kPi * h * h) : 21 / (16 * kPi * h * h * h));
     return k;
   }
-  DAMSPH_HD Real value(Real r) const {
-    const Real q = r * inv_h;
+  DAMSPH_HD T value(T r) const {
+    const T q = r * inv_h;
     if (q >= 2) return 0;
-    const Real s = 1 - Real(0.5) * q;
-    const Real s2 = s * s;
+    const T s = 1 - T(0.5) * q;
+    const T s2 = s * s;
     return alpha * s2 * s2 * (2 * q + 1);
   }
-  DAMSPH_HD Real gradient_factor(Real r) const {
-    const Real q = r * inv_h;
-    const Real s = 1 - Real(0.5) * q;
-    const Real f = Real(-5) * alpha * inv_h * inv_h * s * s * s;
-    return q >= 2 ? Real(0) : f;
+  DAMSPH_HD T gradient_factor(T r) const {
+    const T q = r * inv_h;
+    const T s = 1 - T(0.5) * q;
+    const T f = T(-5) * alpha * inv_h * inv_h * s * s * s;
+    return q >= 2 ? T(0) : f;
   }
 };
 
@@ -52,33 +53,34 @@ struct WendlandC2 {
 ///   W = alpha_D (2 - q)^3 / 4            for 1 <= q < 2,
 ///   alpha_D = 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D.
 /// dW/dr = alpha_D/h (-3q + 9/4 q^2) and alpha_D/h (-3/4 (2 - q)^2).
-template <int D>
+template <int D, class T = Real>
 struct CubicSpline {
-  Real inv_h;
-  Real alpha;
+  using Scalar = T;
+  T inv_h;
+  T alpha;
 
   static CubicSpline make(Real h) {
     CubicSpline k;
-    k.inv_h = 1 / h;
-    k.alpha = (D == 2) ? 10 / (7 * kPi * h * h) : 1 / (kPi * h * h * h);
+    k.inv_h = static_cast<T>(1 / h);
+    k.alpha = static_cast<T>((D == 2) ? 10 / (7 * kPi * h * h) : 1 / (kPi * h * h * h));
     return k;
   }
-  DAMSPH_HD Real value(Real r) const {
-    const Real q = r * inv_h;
+  DAMSPH_HD T value(T r) const {
+    const T q = r * inv_h;
     if (q >= 2) return 0;
-    if (q < 1) return alpha * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
-    const Real s = 2 - q;
-    return alpha * Real(0.25) * s * s * s;
+    if (q < 1) return alpha * (1 - T(1.5) * q * q + T(0.75) * q * q * q);
+    const T s = 2 - q;
+    return alpha * T(0.25) * s * s * s;
   }
-  DAMSPH_HD Real gradient_factor(Real r) const {
+  DAMSPH_HD T gradient_factor(T r) const {
     // Both pieces are computed and one selected, so that a loop over pairs
     // has no branch; the outer piece divides by 1 instead of r for q < 1,
     // where it is not used (no division by zero at r = 0).
-    const Real q = r * inv_h;
-    const Real inner = alpha * inv_h * inv_h * (Real(-3) + Real(2.25) * q);
-    const Real s = 2 - q;
-    const Real outer = alpha * inv_h * (Real(-0.75) * s * s) / (q < 1 ? Real(1) : r);
-    return q >= 2 ? Real(0) : (q < 1 ? inner : outer);
+    const T q = r * inv_h;
+    const T inner = alpha * inv_h * inv_h * (T(-3) + T(2.25) * q);
+    const T s = 2 - q;
+    const T outer = alpha * inv_h * (T(-0.75) * s * s) / (q < 1 ? T(1) : r);
+    return q >= 2 ? T(0) : (q < 1 ? inner : outer);
   }
 };
 

@@ -9,6 +9,13 @@
 
 namespace damsph {
 
+/// Scalar type of the pair terms (PhysicsParams::pair_precision): Double
+/// evaluates them in Real; Mixed (the solver's default) forms every difference of two
+/// particles' fields (r_ab, v_ab, rho_a - rho_b, ...) in double, rounds it to
+/// float and evaluates the pair terms in float, summing them in double. The
+/// state itself (positions, velocities, densities) stays double.
+enum class PairPrecision { Double = 1, Mixed = 2 };
+
 enum class ViscosityModel { Artificial = 1, Laminar = 2 };  // DualSPHysics' ViscoTreatment codes
 
 template <int D>
@@ -28,6 +35,7 @@ struct PhysicsParams {
   Real diffusion_delta;      // delta of the density diffusion term
   Real cfl;                  // CFL number of the variable time step
   bool mirror_y0;            // symmetry plane y = 0: neighbours are mirrored across it (3D)
+  PairPrecision pair_precision = PairPrecision::Double;  // the solver sets Mixed unless told otherwise
 };
 
 }  // namespace damsph

@@ -14,13 +14,14 @@ namespace damsph {
 /// float position would keep only ~2 significant digits of a dp-sized step.
 using Real = double;
 
-template <int D>
+/// A D-vector of T (Real unless a pair loop asks for float).
+template <int D, class T = Real>
 struct Vec {
   static_assert(D == 2 || D == 3, "damsph is 2D or 3D");
-  Real c[D];
+  T c[D];
 
-  DAMSPH_HD Real& operator[](int i) { return c[i]; }
-  DAMSPH_HD const Real& operator[](int i) const { return c[i]; }
+  DAMSPH_HD T& operator[](int i) { return c[i]; }
+  DAMSPH_HD const T& operator[](int i) const { return c[i]; }
 
   DAMSPH_HD static Vec zero() {
     Vec v;  // every component set below (no memset: loops over pairs stay vectorisable)
@@ -29,52 +30,67 @@ struct Vec {
   }
 };
 
-template <int D>
-DAMSPH_HD inline Vec<D> operator+(Vec<D> a, const Vec<D>& b) {
+/// v with every component rounded to T.
+template <class T, int D, class U>
+DAMSPH_HD inline Vec<D, T> vec_cast(const Vec<D, U>& v) {
+  Vec<D, T> out;
+  for (int i = 0; i < D; ++i) out.c[i] = static_cast<T>(v.c[i]);
+  return out;
+}
+
+/// T, in a position where it must not be deduced (a scalar factor takes the
+/// vector's type: 2 * v is fine for a float v).
+template <class T>
+struct NonDeduced {
+  using type = T;
+};
+
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T> operator+(Vec<D, T> a, const Vec<D, T>& b) {
   for (int i = 0; i < D; ++i) a.c[i] += b.c[i];
   return a;
 }
-template <int D>
-DAMSPH_HD inline Vec<D> operator-(Vec<D> a, const Vec<D>& b) {
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T> operator-(Vec<D, T> a, const Vec<D, T>& b) {
   for (int i = 0; i < D; ++i) a.c[i] -= b.c[i];
   return a;
 }
-template <int D>
-DAMSPH_HD inline Vec<D> operator-(Vec<D> a) {
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T> operator-(Vec<D, T> a) {
   for (int i = 0; i < D; ++i) a.c[i] = -a.c[i];
   return a;
 }
-template <int D>
-DAMSPH_HD inline Vec<D> operator*(Real s, Vec<D> a) {
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T> operator*(typename NonDeduced<T>::type s, Vec<D, T> a) {
   for (int i = 0; i < D; ++i) a.c[i] *= s;
   return a;
 }
-template <int D>
-DAMSPH_HD inline Vec<D> operator*(Vec<D> a, Real s) {
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T> operator*(Vec<D, T> a, typename NonDeduced<T>::type s) {
   return s * a;
 }
-template <int D>
-DAMSPH_HD inline Vec<D>& operator+=(Vec<D>& a, const Vec<D>& b) {
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T>& operator+=(Vec<D, T>& a, const Vec<D, T>& b) {
   for (int i = 0; i < D; ++i) a.c[i] += b.c[i];
   return a;
 }
-template <int D>
-DAMSPH_HD inline Vec<D>& operator-=(Vec<D>& a, const Vec<D>& b) {
+template <int D, class T>
+DAMSPH_HD inline Vec<D, T>& operator-=(Vec<D, T>& a, const Vec<D, T>& b) {
   for (int i = 0; i < D; ++i) a.c[i] -= b.c[i];
   return a;
 }
-template <int D>
-DAMSPH_HD inline Real dot(const Vec<D>& a, const Vec<D>& b) {
-  Real s = 0;
+template <int D, class T>
+DAMSPH_HD inline T dot(const Vec<D, T>& a, const Vec<D, T>& b) {
+  T s = 0;
   for (int i = 0; i < D; ++i) s += a.c[i] * b.c[i];
   return s;
 }
-template <int D>
-DAMSPH_HD inline Real norm2(const Vec<D>& a) {
+template <int D, class T>
+DAMSPH_HD inline T norm2(const Vec<D, T>& a) {
   return dot(a, a);
 }
-template <int D>
-DAMSPH_HD inline Real norm(const Vec<D>& a) {
+template <int D, class T>
+DAMSPH_HD inline T norm(const Vec<D, T>& a) {
   return std::sqrt(dot(a, a));
 }
 

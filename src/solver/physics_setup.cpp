@@ -32,6 +32,7 @@ PhysicsParams<D> make_physics_params(const SolverSettings& s) {
   p.diffusion_delta = s.density_diffusion_value;
   p.cfl = s.cfl;
   p.mirror_y0 = D == 3 && s.symmetry;
+  p.pair_precision = static_cast<PairPrecision>(s.pair_precision);
   return p;
 }
 

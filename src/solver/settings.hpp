@@ -107,6 +107,7 @@ struct SolverSettings {
   double hswl = 0;              // still-water height used for c0
   int kernel = 2;               // 1 cubic spline, 2 Wendland C2
   int cell_reach = 0;           // neighbour cells: 0 automatic, 1 cells of 2h, 2 cells of h
+  int pair_precision = 2;       // pair terms: 1 double, 2 mixed (float on double differences)
   int viscosity = 1;            // 1 artificial, 2 laminar
   double visco = 0.1;           // alpha, or nu0 (m2/s)
   double visco_bound_factor = 1;

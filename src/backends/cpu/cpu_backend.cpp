@@ -48,18 +48,25 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
 }
 
 template <int D>
-RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
+template <class T>
+RateSummary CpuBackend<D>::rates_in(const PhysicsParams<D>& params) {
   if (force_loop_ == CpuForceLoop::Reference) {
     if (params.kernel == KernelType::CubicSpline)
-      return compute_rates_with(particles_, grid_, params, CubicSpline<D>::make(params.h));
-    return compute_rates_with(particles_, grid_, params, WendlandC2<D>::make(params.h));
+      return compute_rates_with(particles_, grid_, params, CubicSpline<D, T>::make(params.h));
+    return compute_rates_with(particles_, grid_, params, WendlandC2<D, T>::make(params.h));
   }
   const bool vectorise = force_loop_ == CpuForceLoop::Fast;
   if (params.kernel == KernelType::CubicSpline)
-    return compute_rates_fast(particles_, grid_, params, CubicSpline<D>::make(params.h), fast_,
+    return compute_rates_fast(particles_, grid_, params, CubicSpline<D, T>::make(params.h), fast_,
                               vectorise);
-  return compute_rates_fast(particles_, grid_, params, WendlandC2<D>::make(params.h), fast_,
+  return compute_rates_fast(particles_, grid_, params, WendlandC2<D, T>::make(params.h), fast_,
                             vectorise);
+}
+
+template <int D>
+RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
+  if (params.pair_precision == PairPrecision::Mixed) return rates_in<float>(params);
+  return rates_in<Real>(params);
 }
 
 template <int D>

@@ -13,7 +13,8 @@ namespace damsph {
 /// Which gather loop computes the rates. Reference: the plain loop, kept to
 /// check the others. Ordered: neighbour lists, same pairs in the same order,
 /// the same results to the last bit. Fast (default): Ordered with the pair
-/// terms of fluid particles vectorised (sums reassociated: round-off only).
+/// terms of fluid particles vectorised, again the same results to the last
+/// bit. Each runs its pair terms in the scalar of PhysicsParams::pair_precision.
 enum class CpuForceLoop { Fast, Ordered, Reference };
 
 /// The loop of CpuBackends constructed from now on (tests select the reference).
@@ -47,6 +48,9 @@ class CpuBackend final : public Backend<D> {
   void set_force_loop(CpuForceLoop loop) { force_loop_ = loop; }
 
  private:
+  template <class T>
+  RateSummary rates_in(const PhysicsParams<D>& params);  // pair terms in T
+
   ParticleArrays<D> particles_;
   CellGrid<D> grid_;
   std::vector<std::uint32_t> order_, cell_scratch_;

@@ -9,6 +9,7 @@
 //    list only.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -109,155 +110,166 @@ inline std::uint32_t gather_neighbours(const CellGridShape<D>& shape, const std:
   return m;
 }
 
-/// The neighbours of one particle in structure-of-arrays form, for the
-/// vectorised pair loop: r_ab, v_b (mirrored where the pair is a mirror
-/// image), rho_b, P_b/rho_b^2, c_b, and whether b is fluid.
-template <int D>
+/// Up to kChunk pairs of one particle with its listed neighbours, in
+/// structure-of-arrays form, for the vectorised pair loop: the fields of
+/// PairInput (formed in double, rounded to T), whether b is fluid, and each
+/// pair's terms. Fixed-size members of one object: the compiler knows they
+/// do not overlap, so the pair loop vectorises without run-time alias checks.
+template <int D, class T>
 struct NeighbourBlock {
-  std::vector<Real> rab[D], velocity[D], density, pressure_term, sound;
-  std::vector<std::uint8_t> fluid;
-  std::vector<Real> term[D + 3];  // per pair: acceleration terms, continuity, diffusion, |mu|
-  void reserve(std::size_t m) {
-    if (density.size() >= m) return;
-    const std::size_t cap = 2 * m;
-    for (int a = 0; a < D; ++a) {
-      rab[a].resize(cap);
-      velocity[a].resize(cap);
-    }
-    density.resize(cap);
-    pressure_term.resize(cap);
-    sound.resize(cap);
-    fluid.resize(cap);
-    for (auto& t : term) t.resize(cap);
-  }
+  static constexpr std::uint32_t kChunk = 128;
+  /// The pair loop runs over whole vectors (kLanes pairs; a remainder loop
+  /// of scalar iterations would cost as much as the vectors): a block is
+  /// filled to a multiple of kLanes with copies of its last pair, whose
+  /// terms are computed and not summed.
+  static constexpr std::uint32_t kLanes = 16;
+  static std::uint32_t padded(std::uint32_t m) { return (m + kLanes - 1) / kLanes * kLanes; }
+
+  alignas(64) T rab[D][kChunk];
+  alignas(64) T vab[D][kChunk];
+  alignas(64) T rho_b[kChunk];
+  alignas(64) T rho_diff[kChunk];      // rho_a - rho_b
+  alignas(64) T rho_sum[kChunk];       // rho_a + rho_b
+  alignas(64) T pressure_sum[kChunk];  // P_a/rho_a^2 + P_b/rho_b^2
+  alignas(64) T sound_sum[kChunk];     // c_a + c_b
+  // 1 for a fluid b, else 0, as a T: a byte would make the vectoriser take
+  // 64 pairs per iteration (a vector of bytes) and run shorter lists scalar.
+  alignas(64) T fluid[kChunk];
+  alignas(64) T term[D + 3][kChunk];   // per pair: acceleration terms, continuity, diffusion, |mu|
 };
 
-/// Fills blk with the m listed neighbours of the particle at ri (all
-/// mirrored or none).
-template <int D>
-inline void fill_block(const Vec<D>& ri, const std::uint32_t* nb, std::uint32_t m, bool mirrored,
-                       const Vec<D>* position, const Vec<D>* velocity, const Real* density,
-                       const Real* pressure_term, const Real* sound, const std::uint8_t* fluid,
-                       NeighbourBlock<D>& blk) {
-  blk.reserve(m);
+/// Fills blk with the pairs of particle a (at ri) and m <= kChunk listed
+/// neighbours (all mirrored or none): each field as pair_input forms it,
+/// the same operations on the same values, so the same PairInput.
+template <int D, class T>
+inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32_t* nb,
+                       std::uint32_t m, bool mirrored, const Vec<D>* position,
+                       const Vec<D>* velocity, const Real* density, const Real* pressure_term,
+                       const Real* sound, const std::uint8_t* fluid, NeighbourBlock<D, T>& blk) {
   const Real sign = mirrored ? Real(-1) : Real(1);
-  // Raw pointers: stores through them cannot change the vectors' own
-  // pointers, so these are loaded once, not at every store.
-  Real* __restrict rab[D];
-  Real* __restrict vel[D];
-  for (int c = 0; c < D; ++c) {
-    rab[c] = blk.rab[c].data();
-    vel[c] = blk.velocity[c].data();
-  }
-  Real* __restrict rho = blk.density.data();
-  Real* __restrict pt = blk.pressure_term.data();
-  Real* __restrict cs = blk.sound.data();
-  std::uint8_t* __restrict fl = blk.fluid.data();
   // Two passes: the vectors, then the scalars (fewer live pointers per loop,
-  // so none of them is spilled to the stack).
+  // so none of them is spilled to the stack). The mirror image of j has
+  // y -> -y and v_y -> -v_y (neighbour_image): exact negations.
   for (std::uint32_t k = 0; k < m; ++k) {
     const std::uint32_t j = nb[k];
     for (int c = 0; c < D; ++c) {
       const Real s = (D == 3 && c == 1) ? sign : Real(1);
-      rab[c][k] = ri[c] - s * position[j][c];
-      vel[c][k] = s * velocity[j][c];
+      blk.rab[c][k] = static_cast<T>(ri[c] - s * position[j][c]);
+      blk.vab[c][k] = static_cast<T>(a.velocity[c] - s * velocity[j][c]);
     }
   }
   for (std::uint32_t k = 0; k < m; ++k) {
     const std::uint32_t j = nb[k];
-    rho[k] = density[j];
-    pt[k] = pressure_term[j];
-    cs[k] = sound[j];
-    fl[k] = fluid[j];
+    blk.rho_b[k] = static_cast<T>(density[j]);
+    blk.rho_diff[k] = static_cast<T>(a.density - density[j]);
+    blk.rho_sum[k] = static_cast<T>(a.density + density[j]);
+    blk.pressure_sum[k] = static_cast<T>(a.pressure_term + pressure_term[j]);
+    blk.sound_sum[k] = static_cast<T>(a.sound_speed + sound[j]);
+    blk.fluid[k] = fluid[j] != 0 ? T(1) : T(0);
+  }
+  if (m == 0) return;
+  for (std::uint32_t k = m; k < NeighbourBlock<D, T>::padded(m); ++k) {
+    for (int c = 0; c < D; ++c) {
+      blk.rab[c][k] = blk.rab[c][m - 1];
+      blk.vab[c][k] = blk.vab[c][m - 1];
+    }
+    blk.rho_b[k] = blk.rho_b[m - 1];
+    blk.rho_diff[k] = blk.rho_diff[m - 1];
+    blk.rho_sum[k] = blk.rho_sum[m - 1];
+    blk.pressure_sum[k] = blk.pressure_sum[m - 1];
+    blk.sound_sum[k] = blk.sound_sum[m - 1];
+    blk.fluid[k] = blk.fluid[m - 1];
   }
 }
 
-/// The terms of each pair of fluid particle a with the m neighbours of blk,
-/// into the term arrays of blk, as a loop without branches or reductions
-/// that the compiler vectorises (each pair independent of the others).
-template <int D, class Kernel>
+/// The terms of blk's first mp pairs (mp a multiple of kLanes) into its
+/// term arrays, as a loop without branches or reductions that the compiler
+/// vectorises (each pair independent of the others).
+template <int D, class T, class Models, class Kernel>
 #if defined(__GNUC__)
 __attribute__((always_inline))  // into each instruction-set clone of rates_simd.cpp
 #endif
-inline void fluid_pair_block(const PhysicsParams<D>& params, const Kernel& kernel,
-                             const PairSide<D>& a, std::uint32_t m,
-                             const Real* __restrict rx0, const Real* __restrict rx1,
-                             const Real* __restrict rx2, const Real* __restrict vx0,
-                             const Real* __restrict vx1, const Real* __restrict vx2,
-                             const Real* __restrict rho, const Real* __restrict pt,
-                             const Real* __restrict cs, const std::uint8_t* __restrict fl,
-                             Real* __restrict t0, Real* __restrict t1, Real* __restrict t2,
-                             Real* __restrict tc, Real* __restrict td, Real* __restrict tmu) {
-  // Local copies: the compiler then knows no store in the loop changes them,
-  // and the model switches of the pair terms become loop-invariant.
-  const PhysicsParams<D> p = params;
+inline void fluid_pair_block(const PairConstants<D, T>& constants, const Kernel& kernel,
+                             NeighbourBlock<D, T>& blk, std::uint32_t mp) {
+  // Local copies: the compiler then knows no store in the loop changes them.
+  const PairConstants<D, T> c = constants;
   const Kernel w = kernel;
-  const PairSide<D> ai = a;
-  for (std::uint32_t k = 0; k < m; ++k) {
-    Vec<D> rab, vb;
-    if constexpr (D == 3) {
-      rab = Vec<D>{{rx0[k], rx1[k], rx2[k]}};
-      vb = Vec<D>{{vx0[k], vx1[k], vx2[k]}};
-    } else {
-      (void)rx2;
-      (void)vx2;
-      rab = Vec<D>{{rx0[k], rx1[k]}};
-      vb = Vec<D>{{vx0[k], vx1[k]}};
+  for (std::uint32_t k = 0; k < mp; ++k) {
+    PairInput<D, T> in;
+    for (int d = 0; d < D; ++d) {
+      in.rab[d] = blk.rab[d][k];
+      in.vab[d] = blk.vab[d][k];
     }
-    const Real r2 = norm2(rab);
-    const bool j_fluid = fl[k] != 0;
-    const PairSide<D> b{vb, rho[k], 0, cs[k], pt[k]};
-    const Real mass_b = j_fluid ? p.mass_fluid : p.mass_bound;
-    const FluidPairTerms<D> t =
-        fluid_pair_terms<D, true>(p, w.gradient_factor(std::sqrt(r2)), rab, r2, ai, b, mass_b, j_fluid);
-    const Vec<D> dv = t.pressure_viscous + t.laminar;
-    t0[k] = dv[0];
-    t1[k] = dv[1];
-    if constexpr (D == 3) t2[k] = dv[2];
-    tc[k] = t.continuity;
-    td[k] = t.diffusion;
-    tmu[k] = t.abs_mu;
+    in.r2 = norm2(in.rab);
+    in.rho_b = blk.rho_b[k];
+    in.rho_diff = blk.rho_diff[k];
+    in.rho_sum = blk.rho_sum[k];
+    in.pressure_sum = blk.pressure_sum[k];
+    in.sound_sum = blk.sound_sum[k];
+    const bool j_fluid = blk.fluid[k] != 0;
+    const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
+    const FluidPairTerms<D, T> t = fluid_pair_terms<D, true, Models>(
+        c, w.gradient_factor(std::sqrt(in.r2)), in, mass_b, j_fluid);
+    const Vec<D, T> dv = t.pressure_viscous + t.laminar;
+    for (int d = 0; d < D; ++d) blk.term[d][k] = dv[d];
+    blk.term[D][k] = t.continuity;
+    blk.term[D + 1][k] = t.diffusion;
+    blk.term[D + 2][k] = t.abs_mu;
   }
 }
 
-/// The pairs of fluid particle a with the m neighbours of blk: the terms
-/// vectorised (fluid_pair_block), then summed in list order exactly as
-/// add_fluid_pair sums them, so the rates equal the reference loop's bit for
-/// bit.
-template <int D, class Kernel>
+/// The m pairs of blk: the terms vectorised (fluid_pair_block), then summed
+/// in double in list order exactly as add_fluid_pair sums them, so the rates
+/// equal the reference loop's (in the same scalar T) bit for bit.
+template <int D, class T, class Kernel>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline void fluid_pairs_simd(const PhysicsParams<D>& params, const Kernel& kernel,
-                             const PairSide<D>& a, NeighbourBlock<D>& blk, std::uint32_t m,
-                             Rates<D>& rates) {
-  Real* t0 = blk.term[0].data();
-  Real* t1 = blk.term[1].data();
-  Real* t2 = blk.term[D - 1].data();
-  Real* tc = blk.term[D].data();
-  Real* td = blk.term[D + 1].data();
-  Real* tmu = blk.term[D + 2].data();
-  fluid_pair_block<D>(params, kernel, a, m, blk.rab[0].data(), blk.rab[1].data(),
-                      blk.rab[D - 1].data(), blk.velocity[0].data(), blk.velocity[1].data(),
-                      blk.velocity[D - 1].data(), blk.density.data(), blk.pressure_term.data(),
-                      blk.sound.data(), blk.fluid.data(), t0, t1, t2, tc, td, tmu);
-  const bool diffusion = params.diffusion != DensityDiffusion::None;
+inline void fluid_pairs_simd(const PairConstants<D, T>& c, const Kernel& kernel,
+                             NeighbourBlock<D, T>& blk, std::uint32_t m, Rates<D>& rates) {
+  // The artificial viscosity (the only model this loop runs) and each
+  // diffusion model compiled apart: no branch on them in the loop.
+  constexpr ViscosityModel kArtificial = ViscosityModel::Artificial;
+  const std::uint32_t mp = NeighbourBlock<D, T>::padded(m);
+  switch (c.diffusion) {
+    case DensityDiffusion::None:
+      fluid_pair_block<D, T, FixedModels<kArtificial, DensityDiffusion::None>>(c, kernel, blk, mp);
+      break;
+    case DensityDiffusion::MolteniColagrossi:
+      fluid_pair_block<D, T, FixedModels<kArtificial, DensityDiffusion::MolteniColagrossi>>(
+          c, kernel, blk, mp);
+      break;
+    default:  // the two Fourtakas variants differ only after the sum (fluid_density_rate)
+      fluid_pair_block<D, T, FixedModels<kArtificial, DensityDiffusion::Fourtakas>>(c, kernel,
+                                                                                    blk, mp);
+      break;
+  }
+  // Locals, not rates' members: the flags are bytes, which may alias
+  // anything, so sums kept in rates would be stored and reloaded per pair.
+  Real max_mu = rates.max_mu, a0 = rates.acceleration[0], a1 = rates.acceleration[1];
+  Real a2 = rates.acceleration[D - 1], density_rate = rates.density_rate;
+  Real diffusion_sum = rates.diffusion;
+  bool near_boundary = rates.near_boundary;
   for (std::uint32_t k = 0; k < m; ++k) {
     // add_fluid_pair's sums: acceleration += pressure_viscous [+ laminar]
-    // (t holds their sum: pressure_viscous + 0 is exact without the laminar
-    // term; with it, add_fluid_pair adds the two in turn, as here).
-    if (tmu[k] > rates.max_mu) rates.max_mu = tmu[k];
-    rates.acceleration[0] += t0[k];
-    rates.acceleration[1] += t1[k];
-    if constexpr (D == 3) rates.acceleration[2] += t2[k];
-    rates.density_rate += tc[k];
-    const bool j_fluid = blk.fluid[k] != 0;
-    if (!j_fluid) rates.near_boundary = true;
-    if (diffusion && j_fluid) {
-      rates.density_rate += td[k];
-      rates.diffusion += td[k];
-    }
+    // (the term holds their sum: pressure_viscous + 0 is exact without the
+    // laminar term, the only case this loop runs).
+    if (Real(blk.term[D + 2][k]) > max_mu) max_mu = Real(blk.term[D + 2][k]);
+    a0 += Real(blk.term[0][k]);
+    a1 += Real(blk.term[1][k]);
+    if constexpr (D == 3) a2 += Real(blk.term[2][k]);
+    const Real diffusion = Real(blk.term[D + 1][k]);
+    density_rate += Real(blk.term[D][k]) + diffusion;
+    diffusion_sum += diffusion;
+    near_boundary = near_boundary || blk.fluid[k] == 0;
   }
+  rates.max_mu = max_mu;
+  rates.acceleration[0] = a0;
+  rates.acceleration[1] = a1;
+  if constexpr (D == 3) rates.acceleration[2] = a2;
+  rates.density_rate = density_rate;
+  rates.diffusion = diffusion_sum;
+  rates.near_boundary = near_boundary;
 }
 
 }  // namespace fast_rates_detail
@@ -269,17 +281,29 @@ inline void fluid_pairs_simd(const PhysicsParams<D>& params, const Kernel& kerne
 /// "baseline x86-64 (SSE2)").
 const char* fluid_pairs_instruction_set();
 
-void fluid_pairs_dispatch(const PhysicsParams<2>& params, const CubicSpline<2>& kernel,
-                          const PairSide<2>& a, fast_rates_detail::NeighbourBlock<2>& blk, std::uint32_t m,
+void fluid_pairs_dispatch(const PairConstants<2, double>& c, const CubicSpline<2, double>& kernel,
+                          fast_rates_detail::NeighbourBlock<2, double>& blk, std::uint32_t m,
                           Rates<2>& rates);
-void fluid_pairs_dispatch(const PhysicsParams<2>& params, const WendlandC2<2>& kernel,
-                          const PairSide<2>& a, fast_rates_detail::NeighbourBlock<2>& blk, std::uint32_t m,
+void fluid_pairs_dispatch(const PairConstants<2, float>& c, const CubicSpline<2, float>& kernel,
+                          fast_rates_detail::NeighbourBlock<2, float>& blk, std::uint32_t m,
                           Rates<2>& rates);
-void fluid_pairs_dispatch(const PhysicsParams<3>& params, const CubicSpline<3>& kernel,
-                          const PairSide<3>& a, fast_rates_detail::NeighbourBlock<3>& blk, std::uint32_t m,
+void fluid_pairs_dispatch(const PairConstants<2, double>& c, const WendlandC2<2, double>& kernel,
+                          fast_rates_detail::NeighbourBlock<2, double>& blk, std::uint32_t m,
+                          Rates<2>& rates);
+void fluid_pairs_dispatch(const PairConstants<2, float>& c, const WendlandC2<2, float>& kernel,
+                          fast_rates_detail::NeighbourBlock<2, float>& blk, std::uint32_t m,
+                          Rates<2>& rates);
+void fluid_pairs_dispatch(const PairConstants<3, double>& c, const CubicSpline<3, double>& kernel,
+                          fast_rates_detail::NeighbourBlock<3, double>& blk, std::uint32_t m,
                           Rates<3>& rates);
-void fluid_pairs_dispatch(const PhysicsParams<3>& params, const WendlandC2<3>& kernel,
-                          const PairSide<3>& a, fast_rates_detail::NeighbourBlock<3>& blk, std::uint32_t m,
+void fluid_pairs_dispatch(const PairConstants<3, float>& c, const CubicSpline<3, float>& kernel,
+                          fast_rates_detail::NeighbourBlock<3, float>& blk, std::uint32_t m,
+                          Rates<3>& rates);
+void fluid_pairs_dispatch(const PairConstants<3, double>& c, const WendlandC2<3, double>& kernel,
+                          fast_rates_detail::NeighbourBlock<3, double>& blk, std::uint32_t m,
+                          Rates<3>& rates);
+void fluid_pairs_dispatch(const PairConstants<3, float>& c, const WendlandC2<3, float>& kernel,
+                          fast_rates_detail::NeighbourBlock<3, float>& blk, std::uint32_t m,
                           Rates<3>& rates);
 
 template <int D, class Kernel>
@@ -287,6 +311,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
                                const PhysicsParams<D>& params, const Kernel& kernel,
                                FastRatesScratch<D>& scratch, bool vectorise) {
   using namespace fast_rates_detail;
+  using T = typename Kernel::Scalar;
+  const PairConstants<D, T> c = pair_constants<T>(params);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
   scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
@@ -334,7 +360,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   {
     // Grows to the largest candidate count once per thread, then is reused.
     static thread_local std::vector<std::uint32_t> list;
-    static thread_local NeighbourBlock<D> block;
+    static thread_local NeighbourBlock<D, T> block;
     static thread_local std::vector<Real> distance2;
 #pragma omp for schedule(dynamic, 512) reduction(min : min_force_dt, min_courant_dt) \
     reduction(max : max_acc, non_finite)
@@ -354,9 +380,13 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
         const std::uint32_t* nb = list.data();
         if (i_fluid && vectorised) {
           const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
-          fill_block<D>(ri, nb, m, mirrored, position, velocity, density, pressure_term, sound,
-                        fluid, block);
-          fluid_pairs_dispatch(params, kernel, a, block, m, rates);
+          // In chunks of the block's size, in list order.
+          for (std::uint32_t k0 = 0; k0 < m; k0 += NeighbourBlock<D, T>::kChunk) {
+            const std::uint32_t count = std::min(m - k0, NeighbourBlock<D, T>::kChunk);
+            fill_block<D, T>(ri, a, nb + k0, count, mirrored, position, velocity, density,
+                             pressure_term, sound, fluid, block);
+            fluid_pairs_dispatch(c, kernel, block, count, rates);
+          }
         } else if (i_fluid) {
           const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
           for (std::uint32_t k = 0; k < m; ++k) {
@@ -364,12 +394,12 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
             Vec<D> xj, vj;
             neighbour_image(position, velocity, j, mirrored, xj, vj);
             const Vec<D> rab = ri - xj;
-            const Real r2 = norm2(rab);
             const bool j_fluid = fluid[j] != 0;
             const PairSide<D> b{vj, density[j], pressure[j], sound[j], pressure_term[j]};
-            const Real mass_b = j_fluid ? params.mass_fluid : params.mass_bound;
-            add_fluid_pair(params, kernel.gradient_factor(std::sqrt(r2)), rab, r2, a, b, mass_b,
-                           j_fluid, rates);
+            const PairInput<D, T> in = pair_input<T>(rab, a, b);
+            const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
+            add_fluid_pair(c, kernel.gradient_factor(std::sqrt(in.r2)), in, mass_b, j_fluid,
+                           rates);
           }
         } else {
           const Vec<D> va = velocity[i];
@@ -377,10 +407,10 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
             const std::uint32_t j = nb[k];
             Vec<D> xj, vj;
             neighbour_image(position, velocity, j, mirrored, xj, vj);
-            const Vec<D> rab = ri - xj;
-            const Real r2 = norm2(rab);
-            add_boundary_pair(params, kernel.gradient_factor(std::sqrt(r2)), rab, r2, va, vj,
-                              params.mass_fluid, rates);
+            const Vec<D, T> rab = vec_cast<T>(ri - xj);
+            const T r2 = norm2(rab);
+            add_boundary_pair(c, kernel.gradient_factor(std::sqrt(r2)), rab, r2,
+                              vec_cast<T>(va - vj), c.mass_fluid, rates);
           }
         }
       };

@@ -40,6 +40,8 @@ RateSummary compute_rates_with(ParticleArrays<D>& p, const CellGrid<D>& grid,
                          p.pressure.data(),   p.sound_speed.data(),   p.pressure_term.data(),
                          p.kind.data()};
   const std::uint32_t* begin = grid.begin.data();
+  const PairConstants<D, typename Kernel::Scalar> c =
+      pair_constants<typename Kernel::Scalar>(params);
 
   Real min_force_dt = 1e30, min_courant_dt = 1e30, max_acc = 0;
   std::int64_t non_finite = -1;
@@ -47,7 +49,7 @@ RateSummary compute_rates_with(ParticleArrays<D>& p, const CellGrid<D>& grid,
     reduction(min : min_force_dt, min_courant_dt) reduction(max : max_acc, non_finite)
   for (std::int64_t i = 0; i < n; ++i) {
     const ParticleRates<D> r =
-        particle_rates(in, grid.shape, begin, params, kernel, static_cast<std::uint32_t>(i));
+        particle_rates(in, grid.shape, begin, params, c, kernel, static_cast<std::uint32_t>(i));
     p.acceleration[i] = r.acceleration;
     p.density_rate[i] = r.density_rate;
     if (!(std::isfinite(r.acceleration_norm) && std::isfinite(r.density_rate))) non_finite = i;

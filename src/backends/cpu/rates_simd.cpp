@@ -14,17 +14,21 @@
 namespace damsph {
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define DAMSPH_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+// flatten: every call in the clone's body is inlined into it (the pair
+// terms must be compiled for the clone's instruction set, and a call per
+// pair would stop the vectorisation).
+#define DAMSPH_SIMD_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten))
 #else
 #define DAMSPH_SIMD_CLONES
 #endif
 
-#define DAMSPH_FLUID_PAIRS(D, KERNEL)                                                           \
-  DAMSPH_SIMD_CLONES void fluid_pairs_dispatch(const PhysicsParams<D>& params,                 \
-                                               const KERNEL<D>& kernel, const PairSide<D>& a,   \
-                                               fast_rates_detail::NeighbourBlock<D>& blk, std::uint32_t m,   \
-                                               Rates<D>& rates) {                               \
-    fast_rates_detail::fluid_pairs_simd<D>(params, kernel, a, blk, m, rates);                  \
+#define DAMSPH_FLUID_PAIRS(D, KERNEL, T)                                                        \
+  DAMSPH_SIMD_CLONES void fluid_pairs_dispatch(const PairConstants<D, T>& c,                    \
+                                               const KERNEL<D, T>& kernel,                      \
+                                               fast_rates_detail::NeighbourBlock<D, T>& blk,    \
+                                               std::uint32_t m, Rates<D>& rates) {              \
+    fast_rates_detail::fluid_pairs_simd<D, T>(c, kernel, blk, m, rates);                       \
   }
 
 const char* fluid_pairs_instruction_set() {
@@ -38,10 +42,14 @@ const char* fluid_pairs_instruction_set() {
 #endif
 }
 
-DAMSPH_FLUID_PAIRS(2, CubicSpline)
-DAMSPH_FLUID_PAIRS(2, WendlandC2)
-DAMSPH_FLUID_PAIRS(3, CubicSpline)
-DAMSPH_FLUID_PAIRS(3, WendlandC2)
+DAMSPH_FLUID_PAIRS(2, CubicSpline, double)
+DAMSPH_FLUID_PAIRS(2, WendlandC2, double)
+DAMSPH_FLUID_PAIRS(3, CubicSpline, double)
+DAMSPH_FLUID_PAIRS(3, WendlandC2, double)
+DAMSPH_FLUID_PAIRS(2, CubicSpline, float)
+DAMSPH_FLUID_PAIRS(2, WendlandC2, float)
+DAMSPH_FLUID_PAIRS(3, CubicSpline, float)
+DAMSPH_FLUID_PAIRS(3, WendlandC2, float)
 
 
 namespace fast_rates_detail {

@@ -286,8 +286,10 @@ RateSummary CudaBackend<D>::rates_with(const PhysicsParams<D>& params, const Ker
   cuda::eos_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(p, params.eos);
   DAMSPH_CUDA_LAUNCHED("eos_kernel");
   const unsigned int blocks = blocks_for(n_, cuda::kRatesBlock);
+  const PairConstants<D, typename Kernel::Scalar> pair =
+      pair_constants<typename Kernel::Scalar>(params);
   cuda::rates_kernel<D, Kernel><<<blocks, cuda::kRatesBlock>>>(p, shape_, cell_begin_.data(), params,
-                                                               kernel, partials_.data());
+                                                               pair, kernel, partials_.data());
   DAMSPH_CUDA_LAUNCHED("rates_kernel");
   cuda::finish_summary_kernel<<<1, cuda::kBlock>>>(partials_.data(), blocks, summary_);
   DAMSPH_CUDA_LAUNCHED("finish_summary_kernel");
@@ -302,6 +304,11 @@ RateSummary CudaBackend<D>::rates_with(const PhysicsParams<D>& params, const Ker
 
 template <int D>
 RateSummary CudaBackend<D>::compute_rates(const PhysicsParams<D>& params) {
+  if (params.pair_precision == PairPrecision::Mixed) {
+    if (params.kernel == KernelType::CubicSpline)
+      return rates_with(params, CubicSpline<D, float>::make(params.h));
+    return rates_with(params, WendlandC2<D, float>::make(params.h));
+  }
   if (params.kernel == KernelType::CubicSpline) return rates_with(params, CubicSpline<D>::make(params.h));
   return rates_with(params, WendlandC2<D>::make(params.h));
 }

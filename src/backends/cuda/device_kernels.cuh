@@ -125,9 +125,10 @@ __global__ void eos_kernel(DeviceParticles<D> p, TaitEos eos) {
 template <int D, class Kernel>
 __device__ DeviceSummary particle_summary(const DeviceParticles<D>& p, const CellGridShape<D>& shape,
                                           const std::uint32_t* begin, const PhysicsParams<D>& params,
+                                          const PairConstants<D, typename Kernel::Scalar>& pair,
                                           const Kernel& kernel, std::uint32_t i) {
   const RatesInput<D> in{p.position, p.velocity, p.density, nullptr, p.sound_speed, p.pressure_term, p.kind};
-  const ParticleRates<D> r = particle_rates(in, shape, begin, params, kernel, i);
+  const ParticleRates<D> r = particle_rates(in, shape, begin, params, pair, kernel, i);
   p.acceleration[i] = r.acceleration;
   p.density_rate[i] = r.density_rate;
   DeviceSummary s = empty_summary();
@@ -144,12 +145,13 @@ constexpr int kBlock = 256;
 template <int D, class Kernel>
 __global__ void __launch_bounds__(kRatesBlock)
     rates_kernel(DeviceParticles<D> p, CellGridShape<D> shape, const std::uint32_t* begin,
-                 PhysicsParams<D> params, Kernel kernel, DeviceSummary* partials) {
+                 PhysicsParams<D> params, PairConstants<D, typename Kernel::Scalar> pair,
+                 Kernel kernel, DeviceSummary* partials) {
   using Reduce = cub::BlockReduce<DeviceSummary, kRatesBlock>;
   __shared__ typename Reduce::TempStorage temp;
   const std::uint32_t i = thread_index();
   const DeviceSummary mine =
-      i < p.n ? particle_summary(p, shape, begin, params, kernel, i) : empty_summary();
+      i < p.n ? particle_summary(p, shape, begin, params, pair, kernel, i) : empty_summary();
   const DeviceSummary block = Reduce(temp).Reduce(mine, CombineSummary{});
   if (threadIdx.x == 0) partials[blockIdx.x] = block;
 }
