@@ -166,7 +166,9 @@ void compare_with_brute_force(int kernel, int viscosity, int diffusion) {
   }
   // Mixed: the float path did run (its error is visible) and stays within
   // the bound (measured: a few u).
-  if (precision == PairPrecision::Mixed) EXPECT_GT(worst, 0.01);
+  if (precision == PairPrecision::Mixed) {
+    EXPECT_GT(worst, 0.01);
+  }
   std::printf("    worst error %.3g u of the terms' magnitudes\n", worst);
   double max_acc = 0;
   for (std::size_t k = 0; k < p.size(); ++k) max_acc = std::max(max_acc, norm(acc[p.id[k]]));
