@@ -76,9 +76,13 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
   }
   // Cells of 2h and of h (the solver's usual choice): the rows differ, the
   // pairs and their order are the same for both loops.
+  // Fast with the AVX-512 filter-and-fill (where the CPU has it) and with the
+  // neighbour list and fill_block, then ordered.
   for (int reach : {1, 2})
-  for (CpuForceLoop loop : {CpuForceLoop::Fast, CpuForceLoop::Ordered}) {
-    SCOPED_TRACE(loop == CpuForceLoop::Fast ? "fast" : "ordered");
+  for (int variant = 0; variant < 3; ++variant) {
+    const CpuForceLoop loop = variant < 2 ? CpuForceLoop::Fast : CpuForceLoop::Ordered;
+    fast_rates_detail::set_fused_rows_enabled(variant == 0);
+    SCOPED_TRACE(variant == 0 ? "fast, fused rows" : (variant == 1 ? "fast, list and fill" : "ordered"));
     SCOPED_TRACE(reach == 1 ? "cells of 2h" : "cells of h");
     const auto shape = make_grid_shape<D>(lo, hi, 2 * params.h, reach);
     CpuBackend<D> fast(initial), reference(initial);
@@ -102,6 +106,7 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
     }
     EXPECT_GT(rr.max_acceleration, 20.0);  // not vacuous: the random state gives large forces
   }
+  fast_rates_detail::set_fused_rows_enabled(true);
   }
 }
 
@@ -160,6 +165,54 @@ void expect_same_row_lists() {
 
 TEST(FastLoop, VectorRowFilterEqualsScalar2D) { expect_same_row_lists<2>(); }
 TEST(FastLoop, VectorRowFilterEqualsScalar3D) { expect_same_row_lists<3>(); }
+
+/// 700 fluid particles packed into one cell of h: every particle has 699
+/// neighbours in one row of cells, more than a neighbour block holds, so the
+/// fast loop splits rows and sums the block several times per particle. Still
+/// bit for bit the reference's rates.
+TEST(FastLoop, DenseClusterEqualsReference) {
+  SolverSettings s;
+  s.dimension = 3;
+  s.dp = 0.01;
+  s.h = std::sqrt(3.0) * s.dp;
+  s.speed_of_sound = 20;
+  s.kernel = 1;
+  s.density_diffusion = 2;
+  PhysicsParams<3> params = make_physics_params<3>(s);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> u(0, 1);
+  ParticleArrays<3> initial;
+  initial.resize(700);
+  for (std::size_t k = 0; k < initial.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      initial.position[k][a] = s.h * (11.6 + 0.35 * u(rng));  // all in the cell (11, 11, 11) of h
+      initial.velocity[k][a] = u(rng) - 0.5;
+    }
+    initial.kind[k] = ParticleKind::Fluid;
+    initial.density[k] = 1000 * (1 + 0.01 * u(rng));
+    initial.id[k] = static_cast<std::uint32_t>(k);
+  }
+  const auto shape = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
+  for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed})
+    for (bool fused : {true, false}) {
+      SCOPED_TRACE(fused ? "fused rows" : "list and fill");
+      params.pair_precision = precision;
+      fast_rates_detail::set_fused_rows_enabled(fused);
+      CpuBackend<3> fast(initial), reference(initial);
+      reference.set_force_loop(CpuForceLoop::Reference);
+      fast.sort(shape);
+      reference.sort(shape);
+      fast.compute_rates(params);
+      reference.compute_rates(params);
+      const ParticleArrays<3>& a = fast.host_particles();
+      const ParticleArrays<3>& b = reference.host_particles();
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(a.acceleration[k][c], b.acceleration[k][c]) << "k " << k;
+        ASSERT_EQ(a.density_rate[k], b.density_rate[k]) << "k " << k;
+      }
+    }
+  fast_rates_detail::set_fused_rows_enabled(true);
+}
 
 /// The benchmark dam break (coarse) run with each loop: positions, velocities
 /// and densities after some steps, bit for bit, in each pair precision.

@@ -59,6 +59,58 @@ void check_against_brute_force(std::size_t n, Real support, unsigned seed, int r
   EXPECT_GT(pairs, n);  // the test is not vacuous: particles do have neighbours
 }
 
+/// Points anywhere, also outside the grid (clamped into its edge cells) and
+/// at mirror images across a face (the symmetry plane's mirror pass): the
+/// candidate rows hold every particle within the support of the point.
+template <int D>
+void check_points_against_brute_force(std::size_t n, Real support, unsigned seed, int reach) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> u(0, 1);
+  Vec<D> lo, hi;
+  for (int a = 0; a < D; ++a) {
+    lo[a] = 0;
+    hi[a] = 0.5 + 0.1 * a;
+  }
+  std::vector<Vec<D>> x(n);
+  for (auto& p : x)
+    for (int a = 0; a < D; ++a) p[a] = lo[a] + (hi[a] - lo[a]) * u(rng);
+  const CellGridShape<D> shape = make_grid_shape<D>(lo, hi, support, reach);
+  CellGrid<D> grid;
+  std::vector<std::uint32_t> order, scratch;
+  sort_into_cells(x.data(), n, shape, grid, order, scratch);
+  std::vector<Vec<D>> sorted(n);
+  for (std::size_t k = 0; k < n; ++k) sorted[k] = x[order[k]];
+  const Real s2 = support * support;
+  std::size_t pairs = 0;
+  for (std::size_t q = 0; q < 2000; ++q) {
+    Vec<D> point;
+    for (int a = 0; a < D; ++a) point[a] = lo[a] - support + (hi[a] - lo[a] + 2 * support) * u(rng);
+    // Every fourth point just below the face y = 0 (x = 0 in 2D), within the
+    // support: where the symmetry plane's mirror pass looks.
+    if (q % 4 == 0) point[D == 3 ? 1 : 0] = -support * u(rng);
+    std::vector<std::uint32_t> found, brute;
+    for_each_candidate<D>(shape, grid.begin.data(), point, [&](std::uint32_t j) {
+      if (norm2(point - sorted[j]) < s2) found.push_back(j);
+    });
+    for (std::uint32_t j = 0; j < n; ++j)
+      if (norm2(point - sorted[j]) < s2) brute.push_back(j);
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, brute) << "point " << q;
+    pairs += brute.size();
+  }
+  EXPECT_GT(pairs, 2000u);  // not vacuous: the points do have neighbours
+}
+
+TEST(CellGrid, CandidatesHoldEveryNeighbourOfAnyPoint2D) {
+  check_points_against_brute_force<2>(3000, 0.04, 11, 2);
+}
+TEST(CellGrid, CandidatesHoldEveryNeighbourOfAnyPoint3D) {
+  check_points_against_brute_force<3>(6000, 0.09, 12, 2);
+}
+TEST(CellGrid, CandidatesHoldEveryNeighbourOfAnyPoint3DCellsOfTheSupport) {
+  check_points_against_brute_force<3>(6000, 0.09, 13, 1);
+}
+
 // Cells of the support (3^D searched) and of half of it (5^D searched, the
 // solver's choice unless the domain is sparse).
 TEST(CellGrid, MatchesBruteForce2D) { check_against_brute_force<2>(3000, 0.04, 1, 1); }

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "backends/cpu/rates_loop.hpp"
@@ -24,6 +25,7 @@ namespace damsph {
 template <int D>
 struct FastRatesScratch {
   std::vector<Real> coordinate[D];  // position[i][a], one array per axis
+  std::vector<Real> velocity[D];    // velocity[i][a], one array per axis (the fused rows)
   std::vector<std::uint8_t> fluid;  // 1 for a fluid particle
   std::vector<std::uint32_t> fluid_before;  // fluid particles in [0, i): rows without fluid are skipped
 };
@@ -82,6 +84,42 @@ using RowFilter = std::uint32_t (*)(const Vec<D>& x, const Real* const* coordina
 template <int D>
 RowFilter<D> avx512_row_filter();
 
+/// The fields of every particle that a fluid particle's pairs read, one
+/// array per field (fluid flags padded by 8).
+template <int D>
+struct RowSources {
+  const Real* coordinate[D];
+  const Real* velocity[D];
+  const Real* density;
+  const Real* pressure_term;
+  const Real* sound;
+  const std::uint8_t* fluid;
+};
+
+template <int D, class T>
+struct NeighbourBlock;
+
+/// Filter and fill in one pass (AVX-512, rates_simd.cpp): appends to blk,
+/// from position m on, the pairs of fluid particle a (at x) with the
+/// candidates [b, e) within the support, in order: the same candidates as
+/// filter_row keeps and each field as fill_block forms it, so the same block.
+/// It stores whole vectors of 8: blk must have room for m + (e - b) + 8.
+template <int D>
+using RowToBlock = std::uint32_t (*)(const Vec<D>& x, const PairSide<D>& a,
+                                     const RowSources<D>& src, bool mirrored, Real support2,
+                                     std::uint32_t b, std::uint32_t e,
+                                     NeighbourBlock<D, float>& blk, std::uint32_t m);
+
+/// The AVX-512 filter-and-fill for float pair terms if the running CPU has
+/// AVX-512 F and VL, else null (then filter, list and fill_block run).
+template <int D>
+RowToBlock<D> avx512_row_to_block();
+
+/// Tests: whether the fast loop may use avx512_row_to_block (default true),
+/// so that the list-and-fill path is checked on an AVX-512 machine too.
+void set_fused_rows_enabled(bool enabled);
+bool fused_rows_enabled();
+
 /// The neighbours of x in the cells around cell_point, into list (grown as needed).
 template <int D>
 inline std::uint32_t gather_neighbours(const CellGridShape<D>& shape, const std::uint32_t* begin,
@@ -117,7 +155,7 @@ inline std::uint32_t gather_neighbours(const CellGridShape<D>& shape, const std:
 /// do not overlap, so the pair loop vectorises without run-time alias checks.
 template <int D, class T>
 struct NeighbourBlock {
-  static constexpr std::uint32_t kChunk = 128;
+  static constexpr std::uint32_t kChunk = 256;
   /// The pair loop runs over whole vectors (kLanes pairs; a remainder loop
   /// of scalar iterations would cost as much as the vectors): a block is
   /// filled to a multiple of kLanes with copies of its last pair, whose
@@ -137,6 +175,9 @@ struct NeighbourBlock {
   alignas(64) T fluid[kChunk];
   alignas(64) T term[D + 3][kChunk];   // per pair: acceleration terms, continuity, diffusion, |mu|
 };
+
+template <int D, class T>
+inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m);
 
 /// Fills blk with the pairs of particle a (at ri) and m <= kChunk listed
 /// neighbours (all mirrored or none): each field as pair_input forms it,
@@ -167,6 +208,13 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
     blk.sound_sum[k] = static_cast<T>(a.sound_speed + sound[j]);
     blk.fluid[k] = fluid[j] != 0 ? T(1) : T(0);
   }
+  pad_block(blk, m);
+}
+
+/// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
+/// terms are computed and not summed (valid values: no division by zero).
+template <int D, class T>
+inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
   if (m == 0) return;
   for (std::uint32_t k = m; k < NeighbourBlock<D, T>::padded(m); ++k) {
     for (int c = 0; c < D; ++c) {
@@ -314,7 +362,10 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   using T = typename Kernel::Scalar;
   const PairConstants<D, T> c = pair_constants<T>(params);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
+  static const RowToBlock<D> fused_rows = avx512_row_to_block<D>();
+  const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
+  for (int a = 0; a < D; ++a) scratch.velocity[a].resize(fused ? p.size() : 0);
   scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
   const TaitEos& eos = params.eos;
   // The equation of state and the per-axis copies of the positions.
@@ -325,6 +376,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
     p.sound_speed[i] = eos.sound_speed(rho);
     p.pressure_term[i] = p.pressure[i] / (rho * rho);
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
+    if (fused)
+      for (int a = 0; a < D; ++a) scratch.velocity[a][i] = p.velocity[i][a];
     scratch.fluid[i] = p.kind[i] == ParticleKind::Fluid ? 1 : 0;
   }
   scratch.fluid_before.resize(p.size() + 1);
@@ -344,6 +397,15 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const std::uint32_t* begin = grid.begin.data();
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
+  RowSources<D> sources{};
+  for (int a = 0; a < D; ++a) {
+    sources.coordinate[a] = coordinate[a];
+    sources.velocity[a] = fused ? scratch.velocity[a].data() : nullptr;
+  }
+  sources.density = density;
+  sources.pressure_term = pressure_term;
+  sources.sound = sound;
+  sources.fluid = fluid;
 
   // The vectorised pair loop needs the hydrostatic term's series to hold for
   // every pair (true unless c0 is tiny); otherwise the pairs run one by one.
@@ -414,13 +476,45 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
           }
         }
       };
-      run(gather_neighbours<D>(grid.shape, begin, ri, ri, coordinate, fluid, fluid_before,
-                               !i_fluid, false, support2, list, distance2),
-          false);
-      if (mirror_pass)
-        run(gather_neighbours<D>(grid.shape, begin, ri, mirror_point, coordinate, fluid,
-                                 fluid_before, !i_fluid, true, support2, list, distance2),
-            true);
+      bool done = false;  // the pairs summed by the fused path
+      if constexpr (std::is_same_v<T, float>) {
+        if (i_fluid && vectorised && fused) {
+          // Filter and fill in one pass per row, into the block; the block
+          // is summed whenever it may not hold the next row, and at the end:
+          // the pairs in list order, the direct ones, then the mirrored.
+          constexpr std::uint32_t kChunk = NeighbourBlock<D, T>::kChunk;
+          const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
+          std::uint32_t m = 0;
+          const auto rows_around = [&](const Vec<D>& point, bool mirrored) {
+            for_each_candidate_row<D>(grid.shape, begin, point, [&](std::uint32_t b, std::uint32_t e) {
+              while (b < e) {
+                const std::uint32_t len = std::min(e - b, kChunk - 8);
+                if (m + len + 8 > kChunk) {
+                  pad_block(block, m);
+                  fluid_pairs_dispatch(c, kernel, block, m, rates);
+                  m = 0;
+                }
+                m = fused_rows(ri, a, sources, mirrored, support2, b, b + len, block, m);
+                b += len;
+              }
+            });
+          };
+          rows_around(ri, false);
+          if (mirror_pass) rows_around(mirror_point, true);
+          pad_block(block, m);
+          fluid_pairs_dispatch(c, kernel, block, m, rates);
+          done = true;
+        }
+      }
+      if (!done) {
+        run(gather_neighbours<D>(grid.shape, begin, ri, ri, coordinate, fluid, fluid_before,
+                                 !i_fluid, false, support2, list, distance2),
+            false);
+        if (mirror_pass)
+          run(gather_neighbours<D>(grid.shape, begin, ri, mirror_point, coordinate, fluid,
+                                   fluid_before, !i_fluid, true, support2, list, distance2),
+              true);
+      }
       if (i_fluid) {
         const Vec<D> acc = rates.acceleration + params.gravity;
         const Real density_rate = fluid_density_rate(params, rates);

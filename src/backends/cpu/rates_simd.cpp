@@ -4,6 +4,8 @@
 // still uses AVX2 / AVX-512 where they exist.
 #include "backends/cpu/rates_fast.hpp"
 
+#include <atomic>
+
 #if defined(__GNUC__) && defined(__x86_64__)
 #include <immintrin.h>
 
@@ -103,6 +105,83 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t filter_row_avx512(
   return m;
 }
 
+// One field of 8 candidates into the block at m: the kept lanes, rounded to
+// float, compressed to the front of a register and stored whole (the lanes
+// past the kept ones are overwritten later or never read).
+__attribute__((target("avx512f,avx512vl"))) inline void append_kept(float* field, std::uint32_t m,
+                                                                   __mmask8 keep, __m512d v) {
+  _mm256_storeu_ps(field + m, _mm256_maskz_compress_ps(keep, _mm512_maskz_cvtpd_ps(keep, v)));
+}
+
+// filter_row_avx512 and fill_block in one pass: the same squared distances
+// and tests as filter_row (so the same candidates, in order), and each kept
+// pair's fields formed as fill_block forms them (the same operations on the
+// same doubles, then rounded to float), so the block is the same.
+template <int D>
+__attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
+    const Vec<D>& x, const PairSide<D>& a, const RowSources<D>& src, bool mirrored, Real support2,
+    std::uint32_t b, std::uint32_t e, NeighbourBlock<D, float>& blk, std::uint32_t m) {
+  const __m512d sign = _mm512_set1_pd(D == 3 && mirrored ? -1.0 : 1.0);
+  const __m512d limit = _mm512_set1_pd(support2), zero = _mm512_setzero_pd();
+  __m512d xa[D], va[D];
+  for (int c = 0; c < D; ++c) {
+    xa[c] = _mm512_set1_pd(x[c]);
+    va[c] = _mm512_set1_pd(a.velocity[c]);
+  }
+  const __m512d rho_a = _mm512_set1_pd(a.density), pt_a = _mm512_set1_pd(a.pressure_term);
+  const __m512d c_a = _mm512_set1_pd(a.sound_speed);
+  // Local copies of every pointer: the intrinsics' stores may alias anything,
+  // so pointers read through src or blk would be reloaded after each store.
+  const Real* coordinate[D];
+  const Real* velocity[D];
+  float* rab[D];
+  float* vab_out[D];
+  for (int c = 0; c < D; ++c) {
+    coordinate[c] = src.coordinate[c];
+    velocity[c] = src.velocity[c];
+    rab[c] = blk.rab[c];
+    vab_out[c] = blk.vab[c];
+  }
+  const Real *density = src.density, *pressure_term = src.pressure_term, *sound = src.sound;
+  const std::uint8_t* fluid_flags = src.fluid;
+  float *rho_b = blk.rho_b, *rho_diff = blk.rho_diff, *rho_sum = blk.rho_sum;
+  float *pressure_sum = blk.pressure_sum, *sound_sum = blk.sound_sum, *fluid_out = blk.fluid;
+  for (std::uint32_t k = b; k < e; k += 8) {
+    const std::uint32_t left = e - k;
+    const __mmask8 live = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
+    __m512d d[D];
+    for (int c = 0; c < D; ++c) {
+      const __m512d xj = _mm512_maskz_loadu_pd(live, coordinate[c] + k);
+      // x - s x_j with s = -1 for the mirrored y only (s = 1 multiplies exactly).
+      d[c] = (D == 3 && c == 1) ? _mm512_sub_pd(xa[c], _mm512_mul_pd(sign, xj)) : _mm512_sub_pd(xa[c], xj);
+    }
+    __m512d r2 = _mm512_add_pd(_mm512_mul_pd(d[0], d[0]), _mm512_mul_pd(d[1], d[1]));
+    if constexpr (D == 3) r2 = _mm512_add_pd(r2, _mm512_mul_pd(d[2], d[2]));
+    const __mmask8 keep = static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(live, r2, limit, _CMP_LT_OQ) &
+                                                _mm512_cmp_pd_mask(r2, zero, _CMP_NEQ_OQ));
+    if (keep == 0) continue;  // (cheaper than storing nothing: measured)
+    for (int c = 0; c < D; ++c) {
+      append_kept(rab[c], m, keep, d[c]);
+      const __m512d vj = _mm512_maskz_loadu_pd(live, velocity[c] + k);
+      const __m512d vab = (D == 3 && c == 1) ? _mm512_sub_pd(va[c], _mm512_mul_pd(sign, vj))
+                                             : _mm512_sub_pd(va[c], vj);
+      append_kept(vab_out[c], m, keep, vab);
+    }
+    const __m512d rho_j = _mm512_maskz_loadu_pd(live, density + k);
+    append_kept(rho_b, m, keep, rho_j);
+    append_kept(rho_diff, m, keep, _mm512_sub_pd(rho_a, rho_j));
+    append_kept(rho_sum, m, keep, _mm512_add_pd(rho_a, rho_j));
+    append_kept(pressure_sum, m, keep, _mm512_add_pd(pt_a, _mm512_maskz_loadu_pd(live, pressure_term + k)));
+    append_kept(sound_sum, m, keep, _mm512_add_pd(c_a, _mm512_maskz_loadu_pd(live, sound + k)));
+    // The 8 fluid flags (0 or 1; the array is padded by 8) as 1.0f or 0.0f.
+    const __m128i flags = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(fluid_flags + k));
+    const __m256 fluid = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(flags));
+    _mm256_storeu_ps(fluid_out + m, _mm256_maskz_compress_ps(keep, fluid));
+    m += static_cast<std::uint32_t>(__builtin_popcount(keep));
+  }
+  return m;
+}
+
 }  // namespace
 
 template <int D>
@@ -111,15 +190,33 @@ RowFilter<D> avx512_row_filter() {
   if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return &filter_row_avx512<D>;
   return nullptr;
 }
+template <int D>
+RowToBlock<D> avx512_row_to_block() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return &row_to_block_avx512<D>;
+  return nullptr;
+}
 #else
 template <int D>
 RowFilter<D> avx512_row_filter() {
+  return nullptr;
+}
+template <int D>
+RowToBlock<D> avx512_row_to_block() {
   return nullptr;
 }
 #endif
 
 template RowFilter<2> avx512_row_filter<2>();
 template RowFilter<3> avx512_row_filter<3>();
+template RowToBlock<2> avx512_row_to_block<2>();
+template RowToBlock<3> avx512_row_to_block<3>();
+
+namespace {
+std::atomic<bool> g_fused_rows{true};
+}
+void set_fused_rows_enabled(bool enabled) { g_fused_rows = enabled; }
+bool fused_rows_enabled() { return g_fused_rows; }
 }  // namespace fast_rates_detail
 
 }  // namespace damsph
