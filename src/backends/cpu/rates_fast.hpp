@@ -25,7 +25,6 @@ namespace damsph {
 template <int D>
 struct FastRatesScratch {
   std::vector<Real> coordinate[D];  // position[i][a], one array per axis
-  std::vector<Real> velocity[D];    // velocity[i][a], one array per axis (the fused rows)
   std::vector<std::uint8_t> fluid;  // 1 for a fluid particle
   std::vector<std::uint32_t> fluid_before;  // fluid particles in [0, i): rows without fluid are skipped
 };
@@ -89,7 +88,7 @@ RowFilter<D> avx512_row_filter();
 template <int D>
 struct RowSources {
   const Real* coordinate[D];
-  const Real* velocity[D];
+  const Vec<D>* velocity;
   const Real* density;
   const Real* pressure_term;
   const Real* sound;
@@ -365,7 +364,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   static const RowToBlock<D> fused_rows = avx512_row_to_block<D>();
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
-  for (int a = 0; a < D; ++a) scratch.velocity[a].resize(fused ? p.size() : 0);
+
   scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
   const TaitEos& eos = params.eos;
   // The equation of state and the per-axis copies of the positions.
@@ -376,8 +375,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
     p.sound_speed[i] = eos.sound_speed(rho);
     p.pressure_term[i] = p.pressure[i] / (rho * rho);
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
-    if (fused)
-      for (int a = 0; a < D; ++a) scratch.velocity[a][i] = p.velocity[i][a];
+
     scratch.fluid[i] = p.kind[i] == ParticleKind::Fluid ? 1 : 0;
   }
   scratch.fluid_before.resize(p.size() + 1);
@@ -398,10 +396,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
   RowSources<D> sources{};
-  for (int a = 0; a < D; ++a) {
-    sources.coordinate[a] = coordinate[a];
-    sources.velocity[a] = fused ? scratch.velocity[a].data() : nullptr;
-  }
+  for (int a = 0; a < D; ++a) sources.coordinate[a] = coordinate[a];
+  sources.velocity = velocity;
   sources.density = density;
   sources.pressure_term = pressure_term;
   sources.sound = sound;

@@ -58,6 +58,39 @@ namespace fast_rates_detail {
 #if defined(DAMSPH_AVX512_FILTER)
 namespace {
 
+// The components of `left` (at most 8; lanes past it are 0) consecutive
+// Vec<D> from p (D doubles each, no padding): D loads of 8 doubles, split
+// by two-source permutes.
+// Doubles p[from] ... p[from + 7] of the n that may be read, 0 past them.
+__attribute__((target("avx512f,avx512vl"))) inline __m512d load_part(const Real* p, std::uint32_t n,
+                                                                     std::uint32_t from) {
+  const std::uint32_t have = n > from ? n - from : 0;
+  const __mmask8 mask = have >= 8 ? __mmask8(0xff) : __mmask8((1u << have) - 1u);
+  return _mm512_maskz_loadu_pd(mask, p + from);
+}
+
+template <int D>
+__attribute__((target("avx512f,avx512vl"))) inline void load_components(const Real* p,
+                                                                        std::uint32_t left,
+                                                                        __m512d* out) {
+  const std::uint32_t n = D * (left < 8 ? left : 8);  // doubles to read
+  if constexpr (D == 3) {
+    const __m512d a = load_part(p, n, 0), b = load_part(p, n, 8), c = load_part(p, n, 16);
+    // x: a0 a3 a6 b1 b4 b7 c2 c5; y: a1 a4 a7 b2 b5 c0 c3 c6; z: a2 a5 b0 b3 b6 c1 c4 c7.
+    const __m512d xab = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), b);
+    const __m512d yab = _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), b);
+    const __m512d zab = _mm512_permutex2var_pd(a, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), b);
+    out[0] = _mm512_permutex2var_pd(xab, _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13), c);
+    out[1] = _mm512_permutex2var_pd(yab, _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14), c);
+    out[2] = _mm512_permutex2var_pd(zab, _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15), c);
+  } else {
+    const __m512d a = load_part(p, n, 0), b = load_part(p, n, 8);
+    out[0] = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), b);
+    out[1] = _mm512_permutex2var_pd(a, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), b);
+  }
+}
+
+
 // filter_row for 8 candidates at a time: the squared distance as filter_row
 // computes it (the same operations in the same order, no FMA), the tests as a
 // mask, the indices kept written by a compress-store. The list is the same,
@@ -133,12 +166,11 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
   // Local copies of every pointer: the intrinsics' stores may alias anything,
   // so pointers read through src or blk would be reloaded after each store.
   const Real* coordinate[D];
-  const Real* velocity[D];
+  const Real* velocity = reinterpret_cast<const Real*>(src.velocity);
   float* rab[D];
   float* vab_out[D];
   for (int c = 0; c < D; ++c) {
     coordinate[c] = src.coordinate[c];
-    velocity[c] = src.velocity[c];
     rab[c] = blk.rab[c];
     vab_out[c] = blk.vab[c];
   }
@@ -160,11 +192,14 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     const __mmask8 keep = static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(live, r2, limit, _CMP_LT_OQ) &
                                                 _mm512_cmp_pd_mask(r2, zero, _CMP_NEQ_OQ));
     if (keep == 0) continue;  // (cheaper than storing nothing: measured)
+    // The velocities from the particles' own array (D doubles each): no
+    // per-axis copy (24 B per particle), and only for groups that keep a pair.
+    __m512d vj[D];
+    load_components<D>(velocity + D * std::size_t(k), left, vj);
     for (int c = 0; c < D; ++c) {
       append_kept(rab[c], m, keep, d[c]);
-      const __m512d vj = _mm512_maskz_loadu_pd(live, velocity[c] + k);
-      const __m512d vab = (D == 3 && c == 1) ? _mm512_sub_pd(va[c], _mm512_mul_pd(sign, vj))
-                                             : _mm512_sub_pd(va[c], vj);
+      const __m512d vab = (D == 3 && c == 1) ? _mm512_sub_pd(va[c], _mm512_mul_pd(sign, vj[c]))
+                                             : _mm512_sub_pd(va[c], vj[c]);
       append_kept(vab_out[c], m, keep, vab);
     }
     const __m512d rho_j = _mm512_maskz_loadu_pd(live, density + k);
