@@ -14,6 +14,7 @@
 #    dp 0.02 (119,809 particles) and dp 0.0053 (5,075,903), 100 timed steps
 #    each: ms per step, particle-steps/s and GPU bytes per particle
 #    (cudaMemGetInfo). Targets (issue 6): <= 6 ms/step, <= 100 B/particle.
+#    Then dp 0.0053 with double pair terms (--precision double), 50 steps.
 # Everything it prints goes to $GPU_CHECK_LOG (default gpu-check.log) as well.
 # SKIP_BUILD=1 reuses an earlier build in BUILD_DIR (a rerun after a fix to
 # this script only). On one H100: build 3-5 min, checks 3-4 min.
@@ -69,9 +70,12 @@ else
   echo "compute-sanitizer not found: skipped"
 fi
 
-step "SPHERIC Test 2 benchmark, CUDA"
+step "SPHERIC Test 2 benchmark, CUDA (mixed pair precision, the default)"
 timeout 420 "$BUILD/damsph" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
   --dp 0.02 --dp 0.0053 --steps 100 || FAILED+=(bench)
+step "SPHERIC Test 2 benchmark, CUDA, double pair terms (for the ratio)"
+timeout 300 "$BUILD/damsph" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
+  --dp 0.0053 --steps 50 --precision double || FAILED+=(bench-double)
 
 step "done: send $LOG back"
 if [ ${#FAILED[@]} -gt 0 ]; then echo "FAILED: ${FAILED[*]}"; exit 1; fi

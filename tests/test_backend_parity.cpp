@@ -6,9 +6,11 @@
 // - cpu (two threads): must be identical bit for bit (the CPU backend is
 //   deterministic for any thread count: gather form, fixed neighbour order,
 //   min/max reductions only).
-// - cuda: the same arithmetic in the same order (double everywhere, nvcc
-//   --fmad=false so no a*b+c is contracted, neighbours in the CPU's cell
-//   order), except the libm: CUDA's pow() is within 2 ulp (CUDA C
+// - cuda: the same arithmetic in the same order (the cases' default mixed
+//   pair precision on both: double state and differences, float pair terms,
+//   whose +, *, / and sqrt are IEEE-rounded on both; nvcc --fmad=false so no
+//   a*b+c is contracted; neighbours in the CPU's cell order, sums in double
+//   in list order), except the libm: CUDA's pow() is within 2 ulp (CUDA C
 //   Programming Guide, "Mathematical functions", double precision) where
 //   glibc's is correctly rounded in nearly all cases, so the EOS (pressure,
 //   sound speed) differs by a few ulp at every evaluation. The tolerance is
@@ -16,7 +18,9 @@
 //   which perturbs B = c0^2 rho0 / gamma and c by 2-4 ulp at every
 //   evaluation, the same kind and size of perturbation, but of one sign, and
 //   (b) with every initial density moved by a pseudo-random -2 .. +2 ulp, a
-//   perturbation of random sign from particle to particle, as the GPU's. The
+//   perturbation of random sign from particle to particle, as the GPU's
+//   (the perturbed runs have float pair terms too, so their spread includes
+//   float roundings flipped by the perturbation, as the GPU's will). The
 //   GPU may differ from the CPU by at most 10 times the larger of what (a)
 //   and (b) did to each field (the 10 covers the GPU's being up to ~3 ulp at
 //   every evaluation, of random sign), plus a floor of 64 ulp of the field's

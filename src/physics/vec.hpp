@@ -9,7 +9,8 @@
 
 namespace damsph {
 
-/// Floating-point type of every particle field and of the pair arithmetic.
+/// Floating-point type of every particle field (the pair terms run in Real or
+/// in float: PairPrecision, physics/parameters.hpp).
 /// Positions are doubles too (DESIGN.md §2): at dp = 1 mm in a 5 m domain a
 /// float position would keep only ~2 significant digits of a dp-sized step.
 using Real = double;

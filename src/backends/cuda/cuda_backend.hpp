@@ -2,8 +2,9 @@
 // gather form of the CPU backend, calling the same src/physics functions
 // (compiled __host__ __device__). The sort by cell (cub radix sort, stable,
 // so cell then current index, as the CPU's counting sort), the neighbour
-// order and the arithmetic (double everywhere, no FMA contraction) are the
-// CPU's, so the CPU is an oracle for it (tests/test_backend_parity.cpp).
+// order and the arithmetic (double state and sums, pair terms in the run's
+// pair precision, no FMA contraction) are the CPU's, so the CPU is an oracle
+// for it (tests/test_backend_parity.cpp).
 //
 // This header is plain C++: the solver includes it without CUDA. Without
 // CUDA compiled in, make_cuda_backend() throws BackendUnavailable.
