@@ -1,5 +1,6 @@
 // Oracle: the cell-list neighbour search finds exactly the pairs an O(N^2)
-// search finds, in 2D and 3D, for random particles (clustered and spread).
+// search finds, in 2D and 3D, for random particles (clustered and spread)
+// and for points outside the grid or just below one of its faces.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,37 +58,17 @@ void check_against_brute_force(std::size_t n, Real support, unsigned seed, int r
     pairs += brute.size();
   }
   EXPECT_GT(pairs, n);  // the test is not vacuous: particles do have neighbours
-}
 
-/// Points anywhere, also outside the grid (clamped into its edge cells) and
-/// at mirror images across a face (the symmetry plane's mirror pass): the
-/// candidate rows hold every particle within the support of the point.
-template <int D>
-void check_points_against_brute_force(std::size_t n, Real support, unsigned seed, int reach) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<Real> u(0, 1);
-  Vec<D> lo, hi;
-  for (int a = 0; a < D; ++a) {
-    lo[a] = 0;
-    hi[a] = 0.5 + 0.1 * a;
-  }
-  std::vector<Vec<D>> x(n);
-  for (auto& p : x)
-    for (int a = 0; a < D; ++a) p[a] = lo[a] + (hi[a] - lo[a]) * u(rng);
-  const CellGridShape<D> shape = make_grid_shape<D>(lo, hi, support, reach);
-  CellGrid<D> grid;
-  std::vector<std::uint32_t> order, scratch;
-  sort_into_cells(x.data(), n, shape, grid, order, scratch);
-  std::vector<Vec<D>> sorted(n);
-  for (std::size_t k = 0; k < n; ++k) sorted[k] = x[order[k]];
-  const Real s2 = support * support;
-  std::size_t pairs = 0;
-  for (std::size_t q = 0; q < 2000; ++q) {
+  // Points that are not particles: anywhere within the support of the grid,
+  // also outside it (clamped into its edge cells), and every fourth just
+  // below the face y = lo (x = lo in 2D), where the symmetry plane's mirror
+  // pass looks.
+  std::size_t point_pairs = 0;
+  for (std::size_t q = 0; q < 1000; ++q) {
     Vec<D> point;
     for (int a = 0; a < D; ++a) point[a] = lo[a] - support + (hi[a] - lo[a] + 2 * support) * u(rng);
-    // Every fourth point just below the face y = 0 (x = 0 in 2D), within the
-    // support: where the symmetry plane's mirror pass looks.
-    if (q % 4 == 0) point[D == 3 ? 1 : 0] = -support * u(rng);
+    const int face = D == 3 ? 1 : 0;
+    if (q % 4 == 0) point[face] = lo[face] - support * u(rng);
     std::vector<std::uint32_t> found, brute;
     for_each_candidate<D>(shape, grid.begin.data(), point, [&](std::uint32_t j) {
       if (norm2(point - sorted[j]) < s2) found.push_back(j);
@@ -96,19 +77,9 @@ void check_points_against_brute_force(std::size_t n, Real support, unsigned seed
       if (norm2(point - sorted[j]) < s2) brute.push_back(j);
     std::sort(found.begin(), found.end());
     ASSERT_EQ(found, brute) << "point " << q;
-    pairs += brute.size();
+    point_pairs += brute.size();
   }
-  EXPECT_GT(pairs, 2000u);  // not vacuous: the points do have neighbours
-}
-
-TEST(CellGrid, CandidatesHoldEveryNeighbourOfAnyPoint2D) {
-  check_points_against_brute_force<2>(3000, 0.04, 11, 2);
-}
-TEST(CellGrid, CandidatesHoldEveryNeighbourOfAnyPoint3D) {
-  check_points_against_brute_force<3>(6000, 0.09, 12, 2);
-}
-TEST(CellGrid, CandidatesHoldEveryNeighbourOfAnyPoint3DCellsOfTheSupport) {
-  check_points_against_brute_force<3>(6000, 0.09, 13, 1);
+  EXPECT_GT(point_pairs, 1000u);  // not vacuous: the points do have neighbours
 }
 
 // Cells of the support (3^D searched) and of half of it (5^D searched, the

@@ -133,34 +133,27 @@ struct FluidPairTerms {
 /// hydrostatic_density_difference. Models: where the models are read, c's
 /// (RuntimeModels) or fixed at compile time (FixedModels: a vectorised loop
 /// then has no branch on them, whatever the compiler's loop unswitching does).
-struct RuntimeModels {};
+struct RuntimeModels {
+  template <class C>
+  DAMSPH_HD static ViscosityModel viscosity(const C& c) { return c.viscosity; }
+  template <class C>
+  DAMSPH_HD static DensityDiffusion diffusion(const C& c) { return c.diffusion; }
+};
 template <ViscosityModel V, DensityDiffusion Dd>
-struct FixedModels {};
-
-template <class T, int D>
-DAMSPH_HD inline ViscosityModel viscosity_model(const PairConstants<D, T>& c, RuntimeModels) {
-  return c.viscosity;
-}
-template <class T, int D, ViscosityModel V, DensityDiffusion Dd>
-DAMSPH_HD inline ViscosityModel viscosity_model(const PairConstants<D, T>&, FixedModels<V, Dd>) {
-  return V;
-}
-template <class T, int D>
-DAMSPH_HD inline DensityDiffusion diffusion_model(const PairConstants<D, T>& c, RuntimeModels) {
-  return c.diffusion;
-}
-template <class T, int D, ViscosityModel V, DensityDiffusion Dd>
-DAMSPH_HD inline DensityDiffusion diffusion_model(const PairConstants<D, T>&, FixedModels<V, Dd>) {
-  return Dd;
-}
+struct FixedModels {
+  template <class C>
+  DAMSPH_HD static ViscosityModel viscosity(const C&) { return V; }
+  template <class C>
+  DAMSPH_HD static DensityDiffusion diffusion(const C&) { return Dd; }
+};
 
 template <int D, bool SeriesOnly = false, class Models = RuntimeModels, class T>
 DAMSPH_HD inline FluidPairTerms<D, T> fluid_pair_terms(const PairConstants<D, T>& c,
                                                        T gradient_factor,
                                                        const PairInput<D, T>& in, T mass_b,
                                                        bool b_is_fluid) {
-  const ViscosityModel viscosity = viscosity_model(c, Models{});
-  const DensityDiffusion diffusion = diffusion_model(c, Models{});
+  const ViscosityModel viscosity = Models::viscosity(c);
+  const DensityDiffusion diffusion = Models::diffusion(c);
   FluidPairTerms<D, T> t;
   const Vec<D, T> gradw = gradient_factor * in.rab;
   const T vr = dot(in.vab, in.rab);

@@ -328,30 +328,23 @@ inline void fluid_pairs_simd(const PairConstants<D, T>& c, const Kernel& kernel,
 /// "baseline x86-64 (SSE2)").
 const char* fluid_pairs_instruction_set();
 
-void fluid_pairs_dispatch(const PairConstants<2, double>& c, const CubicSpline<2, double>& kernel,
-                          fast_rates_detail::NeighbourBlock<2, double>& blk, std::uint32_t m,
-                          Rates<2>& rates);
-void fluid_pairs_dispatch(const PairConstants<2, float>& c, const CubicSpline<2, float>& kernel,
-                          fast_rates_detail::NeighbourBlock<2, float>& blk, std::uint32_t m,
-                          Rates<2>& rates);
-void fluid_pairs_dispatch(const PairConstants<2, double>& c, const WendlandC2<2, double>& kernel,
-                          fast_rates_detail::NeighbourBlock<2, double>& blk, std::uint32_t m,
-                          Rates<2>& rates);
-void fluid_pairs_dispatch(const PairConstants<2, float>& c, const WendlandC2<2, float>& kernel,
-                          fast_rates_detail::NeighbourBlock<2, float>& blk, std::uint32_t m,
-                          Rates<2>& rates);
-void fluid_pairs_dispatch(const PairConstants<3, double>& c, const CubicSpline<3, double>& kernel,
-                          fast_rates_detail::NeighbourBlock<3, double>& blk, std::uint32_t m,
-                          Rates<3>& rates);
-void fluid_pairs_dispatch(const PairConstants<3, float>& c, const CubicSpline<3, float>& kernel,
-                          fast_rates_detail::NeighbourBlock<3, float>& blk, std::uint32_t m,
-                          Rates<3>& rates);
-void fluid_pairs_dispatch(const PairConstants<3, double>& c, const WendlandC2<3, double>& kernel,
-                          fast_rates_detail::NeighbourBlock<3, double>& blk, std::uint32_t m,
-                          Rates<3>& rates);
-void fluid_pairs_dispatch(const PairConstants<3, float>& c, const WendlandC2<3, float>& kernel,
-                          fast_rates_detail::NeighbourBlock<3, float>& blk, std::uint32_t m,
-                          Rates<3>& rates);
+/// X(D, Kernel, T) for every instantiation of fluid_pairs_dispatch.
+#define DAMSPH_FOR_EACH_FLUID_PAIRS(X) \
+  X(2, CubicSpline, double)            \
+  X(2, WendlandC2, double)             \
+  X(3, CubicSpline, double)            \
+  X(3, WendlandC2, double)             \
+  X(2, CubicSpline, float)             \
+  X(2, WendlandC2, float)              \
+  X(3, CubicSpline, float)             \
+  X(3, WendlandC2, float)
+
+#define DAMSPH_DECLARE_FLUID_PAIRS(D, KERNEL, T)                                               \
+  void fluid_pairs_dispatch(const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,          \
+                            fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m,     \
+                            Rates<D>& rates);
+DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_FLUID_PAIRS)
+#undef DAMSPH_DECLARE_FLUID_PAIRS
 
 template <int D, class Kernel>
 RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,

@@ -44,14 +44,7 @@ const char* fluid_pairs_instruction_set() {
 #endif
 }
 
-DAMSPH_FLUID_PAIRS(2, CubicSpline, double)
-DAMSPH_FLUID_PAIRS(2, WendlandC2, double)
-DAMSPH_FLUID_PAIRS(3, CubicSpline, double)
-DAMSPH_FLUID_PAIRS(3, WendlandC2, double)
-DAMSPH_FLUID_PAIRS(2, CubicSpline, float)
-DAMSPH_FLUID_PAIRS(2, WendlandC2, float)
-DAMSPH_FLUID_PAIRS(3, CubicSpline, float)
-DAMSPH_FLUID_PAIRS(3, WendlandC2, float)
+DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS)
 
 
 namespace fast_rates_detail {
