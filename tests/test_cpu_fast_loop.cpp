@@ -51,8 +51,15 @@ ParticleArrays<D> jittered_block(std::size_t per_axis, unsigned seed, Real dp) {
   return p;
 }
 
+/// Restores the fast loop's use of the fused rows when a test ends (also
+/// when an assertion leaves it early).
+struct FusedRowsRestorer {
+  ~FusedRowsRestorer() { fast_rates_detail::set_fused_rows_enabled(true); }
+};
+
 template <int D>
 void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
+  const FusedRowsRestorer restore;
   SolverSettings s;
   s.dimension = D;
   s.dp = 0.01;
@@ -106,7 +113,6 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
     }
     EXPECT_GT(rr.max_acceleration, 20.0);  // not vacuous: the random state gives large forces
   }
-  fast_rates_detail::set_fused_rows_enabled(true);
   }
 }
 
@@ -171,6 +177,7 @@ TEST(FastLoop, VectorRowFilterEqualsScalar3D) { expect_same_row_lists<3>(); }
 /// fast loop splits rows and sums the block several times per particle. Still
 /// bit for bit the reference's rates.
 TEST(FastLoop, DenseClusterEqualsReference) {
+  const FusedRowsRestorer restore;
   SolverSettings s;
   s.dimension = 3;
   s.dp = 0.01;
@@ -211,7 +218,6 @@ TEST(FastLoop, DenseClusterEqualsReference) {
         ASSERT_EQ(a.density_rate[k], b.density_rate[k]) << "k " << k;
       }
     }
-  fast_rates_detail::set_fused_rows_enabled(true);
 }
 
 /// The benchmark dam break (coarse) run with each loop: positions, velocities

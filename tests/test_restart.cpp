@@ -55,6 +55,26 @@ TEST(Restart, ResumedRunEqualsUninterruptedRun) {
   EXPECT_EQ(std::count(log_a.begin(), log_a.end(), '\n'), std::count(log_b.begin(), log_b.end(), '\n'));
 }
 
+// A run started with --precision double resumes in double (the checkpoint
+// keeps it; --resume takes no --precision): bit for bit the uninterrupted
+// double run, which differs from the default mixed-precision run.
+TEST(Restart, ResumedRunKeepsItsPairPrecision) {
+  const std::string dir = fresh_directory("restart-precision");
+  const std::string case_file = source_path("cases/dambreak-2d.xml");
+  const std::string a = dir + "/double", b = dir + "/resumed", c = dir + "/mixed";
+  const std::string opts = " --threads 1 -q";
+  ASSERT_EQ(run_damsph("run " + case_file + " -o " + a + " --tmax 0.1 --precision double" + opts).exit_code, 0);
+  ASSERT_EQ(run_damsph("run " + case_file + " -o " + b + " --tmax 0.05 --precision double" + opts).exit_code, 0);
+  ASSERT_EQ(run_damsph("run --resume " + b + " --tmax 0.1" + opts).exit_code, 0);
+  ASSERT_EQ(run_damsph("run " + case_file + " -o " + c + " --tmax 0.1" + opts).exit_code, 0);
+  const std::string last = "/snapshots/part_0002.h5";
+  ASSERT_TRUE(std::filesystem::exists(a + last));
+  const SnapshotData double_run = read_snapshot(a + last), mixed_run = read_snapshot(c + last);
+  expect_identical(double_run, read_snapshot(b + last), "resumed double run");
+  ASSERT_EQ(double_run.size(), mixed_run.size());
+  EXPECT_FALSE(double_run.position == mixed_run.position);  // the precisions do differ
+}
+
 /// Records snapshots in memory; optionally asks to stop after n steps.
 class MemoryObserver final : public RunObserver<2> {
  public:
