@@ -357,7 +357,6 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   static const RowToBlock<D> fused_rows = avx512_row_to_block<D>();
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
-
   scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
   const TaitEos& eos = params.eos;
   // The equation of state and the per-axis copies of the positions.
@@ -368,7 +367,6 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
     p.sound_speed[i] = eos.sound_speed(rho);
     p.pressure_term[i] = p.pressure[i] / (rho * rho);
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
-
     scratch.fluid[i] = p.kind[i] == ParticleKind::Fluid ? 1 : 0;
   }
   scratch.fluid_before.resize(p.size() + 1);
