@@ -30,8 +30,18 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   // Each field is gathered into one shared scratch buffer and copied back:
   // one field's worth of extra memory instead of a second copy of all of them.
-  permute_scratch_.resize(particles_.size());
-  void* scratch = permute_scratch_.data();
+  // In 3D that buffer is the acceleration array (as large as the largest
+  // carried field, and derived: compute_rates rewrites it after every sort,
+  // before anything reads it); in 2D the 3D reference positions are larger
+  // than a 2D acceleration, so a buffer of their size is kept.
+  void* scratch = nullptr;
+  if constexpr (sizeof(Vec<D>) >= sizeof(Point3)) {
+    particles_.acceleration.resize(particles_.size());
+    scratch = particles_.acceleration.data();
+  } else {
+    permute_scratch_.resize(particles_.size());
+    scratch = permute_scratch_.data();
+  }
   const std::uint32_t* order = order_.data();
   // One parallel region for all fields; each loop is an orphaned work-share.
 #pragma omp parallel if (n >= kMinParallelSize)
