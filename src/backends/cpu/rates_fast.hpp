@@ -83,8 +83,10 @@ using RowFilter = std::uint32_t (*)(const Vec<D>& x, const Real* const* coordina
 template <int D>
 RowFilter<D> avx512_row_filter();
 
-/// The fields of every particle that a fluid particle's pairs read, one
-/// array per field (fluid flags padded by 8).
+/// The fields of every particle that a fluid particle's pairs read: the
+/// positions as one array per axis (the filters' copy), the velocities as
+/// the particles' own array, the rest one array per field (fluid flags
+/// padded by 8).
 template <int D>
 struct RowSources {
   const Real* coordinate[D];
@@ -175,8 +177,24 @@ struct NeighbourBlock {
   alignas(64) T term[D + 3][kChunk];   // per pair: acceleration terms, continuity, diffusion, |mu|
 };
 
+/// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
+/// terms are computed and not summed (valid values: no division by zero).
 template <int D, class T>
-inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m);
+inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
+  if (m == 0) return;
+  for (std::uint32_t k = m; k < NeighbourBlock<D, T>::padded(m); ++k) {
+    for (int c = 0; c < D; ++c) {
+      blk.rab[c][k] = blk.rab[c][m - 1];
+      blk.vab[c][k] = blk.vab[c][m - 1];
+    }
+    blk.rho_b[k] = blk.rho_b[m - 1];
+    blk.rho_diff[k] = blk.rho_diff[m - 1];
+    blk.rho_sum[k] = blk.rho_sum[m - 1];
+    blk.pressure_sum[k] = blk.pressure_sum[m - 1];
+    blk.sound_sum[k] = blk.sound_sum[m - 1];
+    blk.fluid[k] = blk.fluid[m - 1];
+  }
+}
 
 /// Fills blk with the pairs of particle a (at ri) and m <= kChunk listed
 /// neighbours (all mirrored or none): each field as pair_input forms it,
@@ -210,24 +228,6 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
   pad_block(blk, m);
 }
 
-/// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
-/// terms are computed and not summed (valid values: no division by zero).
-template <int D, class T>
-inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
-  if (m == 0) return;
-  for (std::uint32_t k = m; k < NeighbourBlock<D, T>::padded(m); ++k) {
-    for (int c = 0; c < D; ++c) {
-      blk.rab[c][k] = blk.rab[c][m - 1];
-      blk.vab[c][k] = blk.vab[c][m - 1];
-    }
-    blk.rho_b[k] = blk.rho_b[m - 1];
-    blk.rho_diff[k] = blk.rho_diff[m - 1];
-    blk.rho_sum[k] = blk.rho_sum[m - 1];
-    blk.pressure_sum[k] = blk.pressure_sum[m - 1];
-    blk.sound_sum[k] = blk.sound_sum[m - 1];
-    blk.fluid[k] = blk.fluid[m - 1];
-  }
-}
 
 /// The terms of blk's first mp pairs (mp a multiple of kLanes) into its
 /// term arrays, as a loop without branches or reductions that the compiler
@@ -423,12 +423,12 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
         mirror_point[1] = -ri[1];
       }
       const bool i_fluid = fluid[i] != 0;
+      const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
       // The pairs of i with the listed j (mirrored: y -> -y, v_y -> -v_y),
       // in list order, as the reference loop visits them.
       const auto run = [&](std::uint32_t m, bool mirrored) {
         const std::uint32_t* nb = list.data();
         if (i_fluid && vectorised) {
-          const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
           // In chunks of the block's size, in list order.
           for (std::uint32_t k0 = 0; k0 < m; k0 += NeighbourBlock<D, T>::kChunk) {
             const std::uint32_t count = std::min(m - k0, NeighbourBlock<D, T>::kChunk);
@@ -437,7 +437,6 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
             fluid_pairs_dispatch(c, kernel, block, count, rates);
           }
         } else if (i_fluid) {
-          const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
           for (std::uint32_t k = 0; k < m; ++k) {
             const std::uint32_t j = nb[k];
             Vec<D> xj, vj;
@@ -451,7 +450,6 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
                            rates);
           }
         } else {
-          const Vec<D> va = velocity[i];
           for (std::uint32_t k = 0; k < m; ++k) {
             const std::uint32_t j = nb[k];
             Vec<D> xj, vj;
@@ -459,7 +457,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
             const Vec<D, T> rab = vec_cast<T>(ri - xj);
             const T r2 = norm2(rab);
             add_boundary_pair(c, kernel.gradient_factor(std::sqrt(r2)), rab, r2,
-                              vec_cast<T>(va - vj), c.mass_fluid, rates);
+                              vec_cast<T>(a.velocity - vj), c.mass_fluid, rates);
           }
         }
       };
@@ -470,17 +468,17 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
           // is summed whenever it may not hold the next row, and at the end:
           // the pairs in list order, the direct ones, then the mirrored.
           constexpr std::uint32_t kChunk = NeighbourBlock<D, T>::kChunk;
-          const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
           std::uint32_t m = 0;
+          const auto sum_block = [&] {
+            pad_block(block, m);
+            fluid_pairs_dispatch(c, kernel, block, m, rates);
+            m = 0;
+          };
           const auto rows_around = [&](const Vec<D>& point, bool mirrored) {
             for_each_candidate_row<D>(grid.shape, begin, point, [&](std::uint32_t b, std::uint32_t e) {
               while (b < e) {
                 const std::uint32_t len = std::min(e - b, kChunk - 8);
-                if (m + len + 8 > kChunk) {
-                  pad_block(block, m);
-                  fluid_pairs_dispatch(c, kernel, block, m, rates);
-                  m = 0;
-                }
+                if (m + len + 8 > kChunk) sum_block();
                 m = fused_rows(ri, a, sources, mirrored, support2, b, b + len, block, m);
                 b += len;
               }
@@ -488,8 +486,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
           };
           rows_around(ri, false);
           if (mirror_pass) rows_around(mirror_point, true);
-          pad_block(block, m);
-          fluid_pairs_dispatch(c, kernel, block, m, rates);
+          sum_block();
           done = true;
         }
       }
