@@ -5,7 +5,12 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <vector>
 
+#include "app/run_state.hpp"
+#include "cli_support.hpp"
+#include "io/checkpoint.hpp"
 #include "validation_support.hpp"
 
 namespace damsph {
@@ -103,6 +108,56 @@ TEST(MovingBoundaries, GateRotatesAboutItsAxis) {
       EXPECT_NEAR(p.position[i][1], 0.0, 1e-12);
       EXPECT_GT(p.position[i][0], 0.2);
     }
+}
+
+
+// The reference positions of the moving particles are kept by id (not per
+// particle): sorts leave them alone, and a checkpoint stores them per
+// particle and restores them by id. A rotating gate (whose positions come
+// from the references at every step) stopped at step 150, saved and
+// restored, then run on, equals the uninterrupted run bit for bit.
+TEST(MovingBoundaries, GateResumedFromACheckpointFollowsTheSameMotion) {
+  auto c = testing_support::load_case_text(gate_case(R"(<begin mov="1" start="0"/>
+      <mvrot id="1" duration="0.1" anglesunits="degrees"><vel ang="900"/>
+        <axisp1 x="0.2" y="0" z="0"/><axisp2 x="0.2" y="1" z="0"/></mvrot>)"));
+  Simulation<2> straight(c.settings, c.initial, "cpu");
+  Simulation<2> first(c.settings, c.initial, "cpu");
+  for (int k = 0; k < 150; ++k) first.step();
+  const std::string path = testing_support::fresh_directory("gate-restart") + "/checkpoint.h5";
+  write_checkpoint(path, make_checkpoint(first, {}));
+  ParticleArrays<2> restored;
+  SolverCounters counters;
+  restore_checkpoint<2>(read_checkpoint(path), restored, counters);
+  ASSERT_EQ(restored.moving.size(), first.particles().moving.size());
+  EXPECT_EQ(restored.moving.id, first.particles().moving.id);
+  EXPECT_TRUE(restored.moving.position == first.particles().moving.position);
+  Simulation<2> second(c.settings, std::move(restored), counters, "cpu");
+  for (int k = 0; k < 300; ++k) straight.step();
+  for (int k = 0; k < 150; ++k) second.step();
+  ASSERT_EQ(straight.counters().time, second.counters().time);
+  const ParticleArrays<2>& a = straight.particles();
+  const ParticleArrays<2>& b = second.particles();
+  ASSERT_EQ(a.size(), b.size());
+  std::map<std::uint32_t, std::size_t> where;
+  for (std::size_t i = 0; i < b.size(); ++i) where[b.id[i]] = i;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::size_t j = where.at(a.id[i]);
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_EQ(a.position[i][k], b.position[j][k]) << "id " << a.id[i];
+      ASSERT_EQ(a.velocity[i][k], b.velocity[j][k]) << "id " << a.id[i];
+    }
+    ASSERT_EQ(a.density[i], b.density[j]) << "id " << a.id[i];
+  }
+}
+
+TEST(MovingReferences, LooksUpByIdWhateverTheOrderGiven) {
+  const MovingReferences m = MovingReferences::from({{7, {7, 0, 0}}, {2, {2, 0, 0}}, {40, {40, 1, 2}}});
+  EXPECT_EQ(m.id, (std::vector<std::uint32_t>{2, 7, 40}));
+  EXPECT_EQ(m.of(40), (Point3{40, 1, 2}));
+  EXPECT_EQ(m.of(2), (Point3{2, 0, 0}));
+  EXPECT_EQ(m.slot(7), 1u);
+  EXPECT_THROW(m.slot(3), std::logic_error);
+  EXPECT_THROW(m.slot(41), std::logic_error);
 }
 
 }  // namespace

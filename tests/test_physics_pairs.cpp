@@ -97,9 +97,9 @@ PairSide<D> random_side(std::mt19937_64& rng, const TaitEos& eos, bool with_pres
   PairSide<D> s;
   for (int c = 0; c < D; ++c) s.velocity[c] = uniform(rng, -1, 1);
   s.density = uniform(rng, 950, 1050);
-  s.pressure = with_pressure ? eos.pressure(s.density) : 0.0;
+  const double pressure = with_pressure ? eos.pressure(s.density) : 0.0;
   s.sound_speed = eos.sound_speed(s.density);
-  s.pressure_term = s.pressure / (s.density * s.density);
+  s.pressure_term = pressure / (s.density * s.density);
   return s;
 }
 
@@ -138,8 +138,7 @@ double pair_momentum_scale(const PhysicsParams<D>& p, const Vec<D>& rab, const P
   const double mu = std::fabs(p.h * damsph::dot(vab, rab) / (r2 + p.eta2));
   const double pi =
       p.visco * 0.5 * (a.sound_speed + b.sound_speed) * mu / (0.5 * (a.density + b.density));
-  const double press = std::fabs(a.pressure) / (a.density * a.density) +
-                       std::fabs(b.pressure) / (b.density * b.density);
+  const double press = std::fabs(a.pressure_term) + std::fabs(b.pressure_term);
   const double lam =
       4 * p.visco * f * r2 / ((a.density + b.density) * (r2 + p.eta2)) * damsph::norm(vab);
   return ma * mb * (f * r * (press + pi) + lam);

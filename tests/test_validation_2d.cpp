@@ -44,14 +44,15 @@ PressureProfile compare_with_hydrostatic(const std::map<long, std::pair<double, 
   return r;
 }
 
-void accumulate(const ParticleArrays<2>& p, double h, double width, double dz,
+void accumulate(Simulation<2>& sim, double h, double width, double dz,
                 std::map<long, std::pair<double, long>>& bins) {
+  const ParticleArrays<2>& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != ParticleKind::Fluid) continue;
     const double x = p.position[i][0];
     if (x < 2 * h || x > width - 2 * h) continue;
     auto& bin = bins[std::lround(p.position[i][1] / dz)];
-    bin.first += p.pressure[i];
+    bin.first += sim.pressure(p.density[i]);
     bin.second += 1;
   }
 }
@@ -75,7 +76,7 @@ TEST(Hydrostatic, TankFromRestSettlesToRhoGDepth) {
   std::map<long, std::pair<double, long>> bins;
   while (sim.counters().time < 1.0) {
     sim.step();
-    if (sim.counters().step % 10 == 0) accumulate(sim.particles(), h, 0.5, 3 * dp, bins);
+    if (sim.counters().step % 10 == 0) accumulate(sim, h, 0.5, 3 * dp, bins);
   }
   const PressureProfile r = compare_with_hydrostatic(bins, surface, 3 * dp, h);
   ASSERT_GE(r.bins, 6);
@@ -108,7 +109,7 @@ TEST(Hydrostatic, HydrostaticStartStaysAtRest) {
   const double dp = c.settings.dp, h = c.settings.h, surface = 0.3 + dp / 2;
   advance_to(sim, 0.5);
   std::map<long, std::pair<double, long>> bins;
-  accumulate(sim.particles(), h, 0.5, 3 * dp, bins);
+  accumulate(sim, h, 0.5, 3 * dp, bins);
   const PressureProfile r = compare_with_hydrostatic(bins, surface, 3 * dp, h);
   ASSERT_GE(r.bins, 6);
   std::printf("measured: bulk pressure error at t = 0.5 s %.2f %% mean, %.2f %% worst bin\n",

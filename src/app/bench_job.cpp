@@ -22,6 +22,7 @@
 #include "case/case_reader.hpp"
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
+#include "solver/physics_setup.hpp"
 #include "solver/simulation.hpp"
 
 namespace damsph {
@@ -43,12 +44,18 @@ struct BenchRun {
   double gpu_bytes = 0;  // device memory the backend took (after its first step)
 };
 
+/// The case's particles are built afresh and freed once the solver has its
+/// own, as `damsph run` does, so that the peak RSS is the solver's.
 template <int D>
-BenchRun run_once(const BenchOptions& o, const SolverSettings& settings,
-                  const InitialParticles& initial) {
+BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, const CaseSpec& spec) {
   const bool gpu = o.backend == "cuda";
   const double used_before = gpu ? gpu_bytes_used() : 0;
-  Simulation<D> sim(settings, initial, o.backend);
+  ParticleArrays<D> particles;
+  {
+    const InitialParticles initial = build_particles(spec);
+    particles = make_particle_arrays<D>(initial, settings);
+  }
+  Simulation<D> sim(settings, std::move(particles), SolverCounters{}, o.backend);
   sim.step();  // warm-up: first touch of memory, thread start, cub's temporary storage
   BenchRun r;
   r.gpu_bytes = gpu ? gpu_bytes_used() - used_before : 0;
@@ -98,23 +105,28 @@ int bench_job(const BenchOptions& o) {
       CaseSpec spec = o.case_file.empty()
                           ? read_case_text(benchmark_case_xml(o.scheme), "bench-dambreak3d.xml", dp)
                           : read_case(o.case_file, dp);
-      const InitialParticles initial = build_particles(spec);
-      SolverSettings settings = resolve_settings(spec, initial);
+      std::size_t particle_count = 0;
+      SolverSettings settings;
+      {
+        const InitialParticles initial = build_particles(spec);
+        settings = resolve_settings(spec, initial);
+        particle_count = initial.size();
+      }
       settings.cell_reach = o.cells == "h" ? 2 : (o.cells == "2h" ? 1 : 0);
       settings.pair_precision = o.precision == "double" ? 1 : 2;
       std::vector<BenchRun> runs;
       for (int k = 0; k < o.repeat; ++k)
-        runs.push_back(settings.dimension == 2 ? run_once<2>(o, settings, initial)
-                                               : run_once<3>(o, settings, initial));
+        runs.push_back(settings.dimension == 2 ? run_once<2>(o, settings, spec)
+                                               : run_once<3>(o, settings, spec));
       std::sort(runs.begin(), runs.end(),
                 [](const BenchRun& a, const BenchRun& b) { return a.wall < b.wall; });
       const BenchRun& r = runs[runs.size() / 2];
       const double ns = 1e9 / r.particle_steps;  // ns per particle-step per second of wall
       const double per_step = 1e3 / static_cast<double>(std::max<std::int64_t>(r.steps, 1));
       const std::string gpu_memory =
-          o.backend == "cuda" ? fmt::format("{:.1f}", r.gpu_bytes / static_cast<double>(initial.size())) : "-";
+          o.backend == "cuda" ? fmt::format("{:.1f}", r.gpu_bytes / static_cast<double>(particle_count)) : "-";
       fmt::print("{:>9.4f} {:>10} {:>7} {:>10.2f} {:>10.3f} {:>12.1f} {:>16.4g} {:>9.1f} {:>12}\n",
-                 settings.dp, initial.size(), r.steps, r.wall, per_step * r.wall, ns * r.wall,
+                 settings.dp, particle_count, r.steps, r.wall, per_step * r.wall, ns * r.wall,
                  r.particle_steps / r.wall, peak_rss_mb(), gpu_memory);
       const double other = r.wall - r.phases.neighbours - r.phases.forces - r.phases.integration;
       fmt::print("          per phase, ms/step (ns/particle-step): neighbour build {:.3f} ({:.0f}), "

@@ -62,7 +62,7 @@ void GaugeRecorder::record(Simulation<D>& sim, const std::vector<std::size_t>& d
     sample.position.push_back(to_point3<D>(p.position[i], s.plane_y));
     sample.velocity.push_back(to_point3<D>(p.velocity[i], 0.0));
     sample.density.push_back(p.density[i]);
-    sample.pressure.push_back(p.pressure[i]);
+    sample.pressure.push_back(sim.pressure(p.density[i]));
     sample.id.push_back(p.id[i]);
   }
   const FluidProbe probe(sample);

@@ -28,6 +28,7 @@
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
 #include "io/xdmf.hpp"
+#include "solver/physics_setup.hpp"
 
 namespace damsph {
 
@@ -181,7 +182,7 @@ class FileObserver final : public RunObserver<D> {
 template <int D>
 int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
                   const std::string& case_name, CaseSpec& spec,
-                  const InitialParticles& initial, const SolverSettings& settings,
+                  InitialParticles& initial, const SolverSettings& settings,
                   const CheckpointData* resume_from, std::map<std::string, std::string> meta) {
   KeyValues parameters = settings_as_key_values(settings);
   KeyValues unused;
@@ -197,7 +198,9 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
     truncate_csv_after_step(dir.excluded(), counters.step);
     log.line(fmt::format("resumed from the checkpoint at t = {:.6f} s, step {}", counters.time, counters.step));
   } else {
-    sim = std::make_unique<Simulation<D>>(settings, initial, o.backend);
+    ParticleArrays<D> particles = make_particle_arrays<D>(initial, settings);
+    initial = InitialParticles{};  // the solver has its own copy: the case's is freed
+    sim = std::make_unique<Simulation<D>>(settings, std::move(particles), SolverCounters{}, o.backend);
   }
   const double t0 = sim->counters().time;
   const std::int64_t step0 = sim->counters().step;
@@ -309,7 +312,7 @@ int run_job(const RunOptions& options) {
       if (!why.empty()) throw BackendUnavailable("backend 'cuda': " + why);
     }
     CaseSpec spec = read_case(case_file, o.dp);
-    const InitialParticles initial = build_particles(spec, &spec.warnings);
+    InitialParticles initial = build_particles(spec, &spec.warnings);
     SolverSettings settings = resolve_settings(spec, initial);
     if (o.tmax > 0) settings.time_max = o.tmax;
     settings.pair_precision = o.precision == "double" ? 1 : 2;
@@ -335,6 +338,7 @@ int run_job(const RunOptions& options) {
                          "TimeOut {} s",
                          settings.dimension, settings.dp, settings.h, settings.speed_of_sound,
                          initial.size(), settings.time_max, settings.time_out));
+    if (o.resume) initial = InitialParticles{};  // the checkpoint's particles are the run's
     if (!settings.gauges.empty()) {
       std::string names;
       for (const GaugeSpec& g : settings.gauges) names += (names.empty() ? "" : ", ") + g.name;

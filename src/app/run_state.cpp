@@ -102,7 +102,8 @@ SnapshotData make_snapshot(Simulation<D>& sim, const std::string& case_name) {
     s.velocity[i] = to_point3<D>(p.velocity[i], 0.0);
   }
   s.density = p.density;
-  s.pressure = p.pressure;
+  s.pressure.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.pressure[i] = sim.pressure(p.density[i]);
   s.id = p.id;
   s.mk = p.mk;
   s.kind = p.kind;
@@ -125,12 +126,20 @@ CheckpointData make_checkpoint(Simulation<D>& sim, const std::map<std::string, s
   d.reals["last_dt"] = c.last_dt;
   d.real_arrays["position"] = flatten<D>(p.position);
   d.real_arrays["velocity"] = flatten<D>(p.velocity);
-  d.real_arrays["position_old"] = flatten<D>(p.position_old);
+  // r^n is set at the start of every step, so a checkpoint (taken between
+  // steps) needs none; the field is kept in the file for its readers.
+  d.real_arrays["position_old"] = flatten<D>(p.position);
   d.real_arrays["velocity_old"] = flatten<D>(p.velocity_old);
   d.real_arrays["density"] = {p.size(), 1, p.density};
   d.real_arrays["density_old"] = {p.size(), 1, p.density_old};
-  CheckpointData::RealArray ref{p.size(), 3, {}};
-  for (const Point3& r : p.reference) ref.values.insert(ref.values.end(), r.begin(), r.end());
+  // One reference row per particle, as the particles are ordered: a moving
+  // particle's reference position, zeros for the others.
+  CheckpointData::RealArray ref{p.size(), 3, std::vector<double>(3 * p.size(), 0.0)};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == ParticleKind::MovingBound) {
+      const Point3& r = p.moving.of(p.id[i]);
+      std::copy(r.begin(), r.end(), ref.values.begin() + static_cast<std::ptrdiff_t>(3 * i));
+    }
   d.real_arrays["reference"] = ref;
   auto& id = d.integer_arrays["id"];
   auto& mk = d.integer_arrays["mk"];
@@ -154,10 +163,9 @@ void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCou
   c.time = value(d.reals, "time");
   c.last_dt = value(d.reals, "last_dt");
   const std::size_t n = array(d, "position").rows;
-  p.resize(n);
+  p.resize_state(n);
   unflatten<D>(array(d, "position"), p.position);
   unflatten<D>(array(d, "velocity"), p.velocity);
-  unflatten<D>(array(d, "position_old"), p.position_old);
   unflatten<D>(array(d, "velocity_old"), p.velocity_old);
   p.density = array(d, "density").values;
   p.density_old = array(d, "density_old").values;
@@ -165,12 +173,15 @@ void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCou
   const auto& id = value(d.integer_arrays, "id");
   const auto& mk = value(d.integer_arrays, "mk");
   const auto& kind = value(d.integer_arrays, "kind");
+  std::vector<std::pair<std::uint32_t, Point3>> moving;
   for (std::size_t i = 0; i < n; ++i) {
-    p.reference[i] = {ref[3 * i], ref[3 * i + 1], ref[3 * i + 2]};
     p.id[i] = static_cast<std::uint32_t>(id[i]);
     p.mk[i] = static_cast<std::uint16_t>(mk[i]);
     p.kind[i] = static_cast<ParticleKind>(kind[i]);
+    if (p.kind[i] == ParticleKind::MovingBound)
+      moving.emplace_back(p.id[i], Point3{ref[3 * i], ref[3 * i + 1], ref[3 * i + 2]});
   }
+  p.moving = MovingReferences::from(std::move(moving));
 }
 
 template SnapshotData make_snapshot<2>(Simulation<2>&, const std::string&);

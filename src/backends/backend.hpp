@@ -66,8 +66,8 @@ class Backend {
 
   /// Sorts the particles by cell and builds the cell ranges.
   virtual void sort(const CellGridShape<D>& shape) = 0;
-  /// Pressure, sound speed, acceleration and density rate of every particle at
-  /// the current state (after sort()).
+  /// Sound speed, P / rho^2, acceleration and density rate of every particle
+  /// at the current state (after sort()).
   virtual RateSummary compute_rates(const PhysicsParams<D>& params) = 0;
 
   /// Symplectic: saves r, v, rho as the state at t^n, then the predictor.
@@ -81,7 +81,9 @@ class Backend {
   virtual void move_boundaries(const std::vector<BodyMotionState>& bodies,
                                const std::vector<int>& slot_of_mk, Real plane_y) = 0;
 
-  /// Indices (ascending) and reasons of particles that must be excluded.
+  /// Indices (ascending) and reasons of particles that must be excluded
+  /// (after a corrector or a Verlet step: the displacement it tests is the
+  /// step's, which the integration leaves in sound_speed).
   virtual void flag_exclusions(const ExclusionLimits<D>& limits, std::vector<std::uint32_t>& index,
                                std::vector<ExclusionReason>& reason) = 0;
   /// Removes the particles at the given ascending indices, keeping the order of the rest.

@@ -2,7 +2,10 @@
 // array per field (structure of arrays, DESIGN.md §2).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "physics/vec.hpp"
@@ -10,66 +13,109 @@
 
 namespace damsph {
 
+/// Moving boundaries: the 3D position of each moving particle at the start
+/// of its body's motion (its position is the body's transform of it), kept
+/// by id, in increasing id, so that sorts and exclusions leave it alone and
+/// the other particles carry nothing for it.
+struct MovingReferences {
+  std::vector<std::uint32_t> id;  // increasing
+  std::vector<Point3> position;
+
+  std::size_t size() const { return id.size(); }
+  bool empty() const { return id.empty(); }
+
+  /// From (id, reference) pairs in any order (ids distinct).
+  static MovingReferences from(std::vector<std::pair<std::uint32_t, Point3>> pairs) {
+    std::sort(pairs.begin(), pairs.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    MovingReferences m;
+    m.id.reserve(pairs.size());
+    m.position.reserve(pairs.size());
+    for (const auto& [k, x] : pairs) {
+      m.id.push_back(k);
+      m.position.push_back(x);
+    }
+    return m;
+  }
+
+  /// Index of `particle_id` in id and position (binary search: O(log size)).
+  std::size_t slot(std::uint32_t particle_id) const {
+    const auto it = std::lower_bound(id.begin(), id.end(), particle_id);
+    if (it == id.end() || *it != particle_id)
+      throw std::logic_error("MovingReferences: particle id without a reference position");
+    return static_cast<std::size_t>(it - id.begin());
+  }
+  const Point3& of(std::uint32_t particle_id) const { return position[slot(particle_id)]; }
+};
+
 template <int D>
 struct ParticleArrays {
   // State carried from step to step (saved in checkpoints, permuted by sorts).
   std::vector<Vec<D>> position;      // m
   std::vector<Vec<D>> velocity;      // m/s
   std::vector<Real> density;         // kg/m3
-  std::vector<Vec<D>> position_old;  // r at the start of the step
   std::vector<Vec<D>> velocity_old;  // symplectic: v^n; Verlet: v^{n-1}
   std::vector<Real> density_old;     // symplectic: rho^n; Verlet: rho^{n-1}
   std::vector<std::uint32_t> id;
   std::vector<std::uint16_t> mk;
   std::vector<ParticleKind> kind;
-  std::vector<Point3> reference;     // moving boundaries: 3D position at the start of the motion
+  // r^n within a symplectic step (set by the predictor, read by the
+  // corrector; permuted by the sort between them). Empty until a symplectic
+  // step needs it: Verlet keeps none (24 B per particle in 3D).
+  std::vector<Vec<D>> position_old;
+  MovingReferences moving;           // by id, not per particle
 
-  // Derived at every evaluation of the rates (not saved).
-  std::vector<Real> pressure;        // Pa
-  std::vector<Real> sound_speed;     // m/s
+  // Derived at every evaluation of the rates (not saved). Pressure is not
+  // kept: outputs compute it from the density (Simulation::pressure).
+  std::vector<Real> sound_speed;     // m/s; after an integration, |r^{n+1} - r^n|^2 (m2)
   std::vector<Real> pressure_term;   // P / rho^2 (m5/(kg s2)), the pressure force's factor
   std::vector<Vec<D>> acceleration;  // m/s2, gravity included (fluid only)
   std::vector<Real> density_rate;    // kg/m3/s
 
   std::size_t size() const { return position.size(); }
 
+  /// Resizes every per-particle field (position_old only if in use).
   void resize(std::size_t n) {
-    position.resize(n);
-    velocity.resize(n);
-    density.resize(n);
-    position_old.resize(n);
-    velocity_old.resize(n);
-    density_old.resize(n);
-    id.resize(n);
-    mk.resize(n);
-    kind.resize(n);
-    reference.resize(n);
-    pressure.resize(n);
+    resize_state(n);
     sound_speed.resize(n);
     pressure_term.resize(n);
     acceleration.resize(n);
     density_rate.resize(n);
   }
 
-  /// Applies f(field_of_a, field_of_b) to every carried field of a and b
-  /// (a and b may be the same object): permutations, compaction, copies.
+  /// Resizes the carried fields only (position_old only if in use).
+  void resize_state(std::size_t n) {
+    position.resize(n);
+    velocity.resize(n);
+    density.resize(n);
+    velocity_old.resize(n);
+    density_old.resize(n);
+    id.resize(n);
+    mk.resize(n);
+    kind.resize(n);
+    if (!position_old.empty()) position_old.resize(n);
+  }
+
+  /// Applies f(field_of_a, field_of_b) to every carried per-particle field
+  /// of a and b (a and b may be the same object): permutations, compaction,
+  /// copies. position_old is one of them while it is in use (non-empty in a).
   template <class A, class B, class F>
   static void for_each_carried_field(A& a, B& b, F&& f) {
     f(a.position, b.position);
     f(a.velocity, b.velocity);
     f(a.density, b.density);
-    f(a.position_old, b.position_old);
     f(a.velocity_old, b.velocity_old);
     f(a.density_old, b.density_old);
     f(a.id, b.id);
     f(a.mk, b.mk);
     f(a.kind, b.kind);
-    f(a.reference, b.reference);
+    if (!a.position_old.empty()) f(a.position_old, b.position_old);
   }
 
   /// Removes the particles at `index` (increasing, no repeats) from every
   /// carried field, keeping the order of the others; derived fields are
-  /// resized (they are recomputed before use).
+  /// resized (they are recomputed before use). Only fluid is ever removed,
+  /// so the moving references stay as they are.
   void remove(const std::vector<std::uint32_t>& index) {
     if (index.empty()) return;
     for_each_carried_field(*this, *this, [&](auto& field, auto&) {

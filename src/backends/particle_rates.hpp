@@ -18,13 +18,11 @@
 namespace damsph {
 
 /// Read-only views of the fields the rates need (host or device memory).
-/// pressure may be null: the pair terms read P / rho^2 (pressure_term) only.
 template <int D>
 struct RatesInput {
   const Vec<D>* position;
   const Vec<D>* velocity;
   const Real* density;
-  const Real* pressure;
   const Real* sound_speed;
   const Real* pressure_term;
   const ParticleKind* kind;
@@ -82,8 +80,7 @@ DAMSPH_HD inline ParticleRates<D> particle_rates(
   }
   ParticleRates<D> out;
   if (p.kind[i] == ParticleKind::Fluid) {
-    const PairSide<D> a{p.velocity[i], p.density[i], p.pressure ? p.pressure[i] : Real(0),
-                        p.sound_speed[i], p.pressure_term[i]};
+    const PairSide<D> a{p.velocity[i], p.density[i], p.sound_speed[i], p.pressure_term[i]};
     const auto visit = [&](std::uint32_t j, bool mirrored) {
       Vec<D> xj, vj;
       neighbour_image(p.position, p.velocity, j, mirrored, xj, vj);
@@ -91,8 +88,7 @@ DAMSPH_HD inline ParticleRates<D> particle_rates(
       const Real r2 = norm2(rab);
       if (r2 >= support2 || r2 == 0) return;
       const bool j_fluid = p.kind[j] == ParticleKind::Fluid;
-      const PairSide<D> b{vj, p.density[j], p.pressure ? p.pressure[j] : Real(0), p.sound_speed[j],
-                          p.pressure_term[j]};
+      const PairSide<D> b{vj, p.density[j], p.sound_speed[j], p.pressure_term[j]};
       const PairInput<D, T> in = pair_input<T>(rab, a, b);
       const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
       add_fluid_pair(c, kernel.gradient_factor(std::sqrt(in.r2)), in, mass_b, j_fluid, rates);

@@ -38,7 +38,6 @@ template <int D>
 struct PairSide {
   Vec<D> velocity;
   Real density;
-  Real pressure;
   Real sound_speed;
   Real pressure_term;  // P / rho^2, the particle's share of the pressure force
 };
@@ -47,7 +46,7 @@ struct PairSide {
 template <int D>
 DAMSPH_HD inline PairSide<D> pair_side(const Vec<D>& velocity, Real density, Real pressure,
                                        Real sound_speed) {
-  return PairSide<D>{velocity, density, pressure, sound_speed, pressure / (density * density)};
+  return PairSide<D>{velocity, density, sound_speed, pressure / (density * density)};
 }
 
 /// The constants of the pair terms in their scalar T (each rounded once

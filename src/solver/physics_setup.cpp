@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 
 namespace damsph {
 
@@ -84,22 +85,22 @@ template <int D>
 ParticleArrays<D> make_particle_arrays(const InitialParticles& initial, const SolverSettings& s) {
   ParticleArrays<D> p;
   const std::size_t n = initial.size();
-  p.resize(n);
-  const std::vector<double> rho = initial_density(initial, s);
+  p.density = initial_density(initial, s);
+  p.resize_state(n);  // the derived fields are the backend's to allocate
+  std::vector<std::pair<std::uint32_t, Point3>> moving;
   for (std::size_t k = 0; k < n; ++k) {
     const Point3& x = initial.position[k];
     const Point3 v = initial.velocity.empty() ? Point3{0, 0, 0} : initial.velocity[k];
     p.position[k] = from_point3<D>(x);
     p.velocity[k] = from_point3<D>(v);
-    p.position_old[k] = p.position[k];
     p.velocity_old[k] = p.velocity[k];
-    p.density[k] = rho[k];
-    p.density_old[k] = rho[k];
+    p.density_old[k] = p.density[k];
     p.id[k] = static_cast<std::uint32_t>(k);
     p.mk[k] = initial.mk[k];
     p.kind[k] = initial.kind[k];
-    p.reference[k] = x;
+    if (p.kind[k] == ParticleKind::MovingBound) moving.emplace_back(p.id[k], x);
   }
+  p.moving = MovingReferences::from(std::move(moving));
   return p;
 }
 

@@ -272,9 +272,7 @@ void Simulation<D>::fail_non_finite(std::int64_t index, const char* stage) {
 template <int D>
 const ParticleArrays<D>& Simulation<D>::particles() {
   backend_->sync_to_host();
-  ParticleArrays<D>& p = backend_->host_particles();
-  for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = physics_.eos.pressure(p.density[i]);
-  return p;
+  return backend_->host_particles();
 }
 
 template <int D>

@@ -112,9 +112,11 @@ class Simulation {
   const SolverSettings& settings() const { return settings_; }
   const PhysicsParams<D>& physics() const { return physics_; }
   const SolverCounters& counters() const { return counters_; }
-  /// Host view of the particles (synchronised from the backend). Pressure is
-  /// recomputed from the current density by the EOS.
+  /// Host view of the particles (synchronised from the backend).
   const ParticleArrays<D>& particles();
+  /// Pressure (Pa) at a density (kg/m3): the run's equation of state (the
+  /// particles keep no pressure; outputs compute it from the density).
+  Real pressure(Real density) const { return physics_.eos.pressure(density); }
   std::size_t size() const { return backend_->size(); }
   const char* backend_name() const { return backend_->name(); }
   const PhaseTimes& phase_times() const { return phase_times_; }

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -29,25 +30,18 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
                   cell_scratch_);
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   // Each field is gathered into one shared scratch buffer and copied back:
-  // one field's worth of extra memory instead of a second copy of all of them.
-  // In 3D that buffer is the acceleration array (as large as the largest
-  // carried field, and derived: compute_rates rewrites it after every sort,
-  // before anything reads it); in 2D the 3D reference positions are larger
-  // than a 2D acceleration, so a buffer of their size is kept.
-  void* scratch = nullptr;
-  if constexpr (sizeof(Vec<D>) >= sizeof(Point3)) {
-    particles_.acceleration.resize(particles_.size());
-    scratch = particles_.acceleration.data();
-  } else {
-    permute_scratch_.resize(particles_.size());
-    scratch = permute_scratch_.data();
-  }
+  // one field's worth of extra memory instead of a second copy of all of
+  // them. The buffer is the acceleration array: as large as the largest
+  // carried field, and derived (compute_rates rewrites it after every sort,
+  // before anything reads it).
+  particles_.acceleration.resize(particles_.size());
+  void* scratch = particles_.acceleration.data();
   const std::uint32_t* order = order_.data();
   // One parallel region for all fields; each loop is an orphaned work-share.
 #pragma omp parallel if (n >= kMinParallelSize)
   ParticleArrays<D>::for_each_carried_field(particles_, particles_, [&](auto& field, auto&) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    static_assert(sizeof(T) <= sizeof(Point3) && alignof(T) <= alignof(Point3) && std::is_trivially_copyable_v<T>);
+    static_assert(sizeof(T) <= sizeof(Vec<D>) && alignof(T) <= alignof(Vec<D>) && std::is_trivially_copyable_v<T>);
     T* out = static_cast<T*>(scratch);
     T* data = field.data();
 #pragma omp for schedule(static)
@@ -82,6 +76,7 @@ RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
 template <int D>
 void CpuBackend<D>::symplectic_predictor(Real dt, Real rho0) {
   ParticleArrays<D>& p = particles_;
+  p.position_old.resize(p.size());  // kept from now on (the sort permutes it)
   const std::int64_t n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -97,12 +92,15 @@ void CpuBackend<D>::symplectic_predictor(Real dt, Real rho0) {
 template <int D>
 void CpuBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
   ParticleArrays<D>& p = particles_;
+  if (p.position_old.size() != p.size())
+    throw std::logic_error("CpuBackend::symplectic_corrector before the predictor");
   const std::int64_t n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
     symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.position_old[i],
                               p.velocity_old[i], p.density_old[i], p.acceleration[i],
                               p.density_rate[i], p.position[i], p.velocity[i], p.density[i]);
+    p.sound_speed[i] = norm2(p.position[i] - p.position_old[i]);  // for flag_exclusions
   }
 }
 
@@ -112,10 +110,13 @@ void CpuBackend<D>::verlet_step(Real dt, bool euler, Real rho0, bool mirror_y0) 
   const std::int64_t n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
-    p.position_old[i] = p.position[i];
+    const Vec<D> before = p.position[i];
     verlet_step_particle(p.kind[i] == ParticleKind::Fluid, dt, euler, rho0, mirror_y0, p.position[i],
                          p.velocity[i], p.velocity_old[i], p.density[i], p.density_old[i],
                          p.acceleration[i], p.density_rate[i]);
+    // Verlet keeps no r^n: the displacement the exclusions test goes to
+    // sound_speed, free until the next rates (as in the corrector).
+    p.sound_speed[i] = norm2(p.position[i] - before);
   }
 }
 
@@ -131,7 +132,7 @@ void CpuBackend<D>::move_boundaries(const std::vector<BodyMotionState>& bodies,
     if (slot < 0) continue;
     const BodyMotionState& b = bodies[static_cast<std::size_t>(slot)];
     double x[3], v[3];
-    b.transform.apply(p.reference[i].data(), x);
+    b.transform.apply(p.moving.of(p.id[i]).data(), x);
     rigid_velocity(b.linear_velocity, b.angular_velocity, b.axis_point, b.axis_direction, x, v);
     if constexpr (D == 3) {
       for (int a = 0; a < 3; ++a) {
@@ -169,7 +170,8 @@ void CpuBackend<D>::flag_exclusions(const ExclusionLimits<D>& limits,
       if (why == ExclusionReason::None &&
           (p.density[i] < limits.density_min || p.density[i] > limits.density_max))
         why = ExclusionReason::DensityOutOfRange;
-      if (why == ExclusionReason::None && norm2(x - p.position_old[i]) > max_move2)
+      // |r^{n+1} - r^n|^2, left in sound_speed by the integration
+      if (why == ExclusionReason::None && p.sound_speed[i] > max_move2)
         why = ExclusionReason::TooFast;
     }
     if (why != ExclusionReason::None) {

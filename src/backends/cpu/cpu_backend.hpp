@@ -54,9 +54,6 @@ class CpuBackend final : public Backend<D> {
   ParticleArrays<D> particles_;
   CellGrid<D> grid_;
   std::vector<std::uint32_t> order_, cell_scratch_;
-  // Scratch of the sort permutation in 2D, one field at a time (the largest
-  // field's size; in 3D the sort permutes through the acceleration array).
-  std::vector<Point3> permute_scratch_;
   FastRatesScratch<D> fast_;
   CpuForceLoop force_loop_ = default_cpu_force_loop();
 };

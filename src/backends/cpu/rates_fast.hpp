@@ -363,9 +363,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
     const Real rho = p.density[i];
-    p.pressure[i] = eos.pressure(rho);
     p.sound_speed[i] = eos.sound_speed(rho);
-    p.pressure_term[i] = p.pressure[i] / (rho * rho);
+    p.pressure_term[i] = eos.pressure(rho) / (rho * rho);
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
     scratch.fluid[i] = p.kind[i] == ParticleKind::Fluid ? 1 : 0;
   }
@@ -378,7 +377,6 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const Vec<D>* position = p.position.data();
   const Vec<D>* velocity = p.velocity.data();
   const Real* density = p.density.data();
-  const Real* pressure = p.pressure.data();
   const Real* sound = p.sound_speed.data();
   const Real* pressure_term = p.pressure_term.data();
   const std::uint8_t* fluid = scratch.fluid.data();
@@ -423,7 +421,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
         mirror_point[1] = -ri[1];
       }
       const bool i_fluid = fluid[i] != 0;
-      const PairSide<D> a{velocity[i], density[i], pressure[i], sound[i], pressure_term[i]};
+      const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
       // The pairs of i with the listed j (mirrored: y -> -y, v_y -> -v_y),
       // in list order, as the reference loop visits them.
       const auto run = [&](std::uint32_t m, bool mirrored) {
@@ -443,7 +441,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
             neighbour_image(position, velocity, j, mirrored, xj, vj);
             const Vec<D> rab = ri - xj;
             const bool j_fluid = fluid[j] != 0;
-            const PairSide<D> b{vj, density[j], pressure[j], sound[j], pressure_term[j]};
+            const PairSide<D> b{vj, density[j], sound[j], pressure_term[j]};
             const PairInput<D, T> in = pair_input<T>(rab, a, b);
             const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
             add_fluid_pair(c, kernel.gradient_factor(std::sqrt(in.r2)), in, mass_b, j_fluid,

@@ -18,16 +18,15 @@ namespace damsph {
 /// region costs more than the loop (and on a loaded machine much more).
 constexpr std::int64_t kMinParallelSize = 4096;
 
-/// Equation of state for every particle: pressure and sound speed from density.
+/// Equation of state for every particle: sound speed and P / rho^2 from density.
 template <int D>
 void update_pressure(ParticleArrays<D>& p, const TaitEos& eos) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
     const Real rho = p.density[i];
-    p.pressure[i] = eos.pressure(rho);
     p.sound_speed[i] = eos.sound_speed(rho);
-    p.pressure_term[i] = p.pressure[i] / (rho * rho);
+    p.pressure_term[i] = eos.pressure(rho) / (rho * rho);
   }
 }
 
@@ -36,9 +35,8 @@ RateSummary compute_rates_with(ParticleArrays<D>& p, const CellGrid<D>& grid,
                                const PhysicsParams<D>& params, const Kernel& kernel) {
   update_pressure(p, params.eos);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
-  const RatesInput<D> in{p.position.data(),   p.velocity.data(),      p.density.data(),
-                         p.pressure.data(),   p.sound_speed.data(),   p.pressure_term.data(),
-                         p.kind.data()};
+  const RatesInput<D> in{p.position.data(),    p.velocity.data(),      p.density.data(),
+                         p.sound_speed.data(), p.pressure_term.data(), p.kind.data()};
   const std::uint32_t* begin = grid.begin.data();
   const PairConstants<D, typename Kernel::Scalar> c =
       pair_constants<typename Kernel::Scalar>(params);

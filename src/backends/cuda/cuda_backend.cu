@@ -138,26 +138,22 @@ void CudaBackend<D>::upload_all() {
   density_.upload(h.density.data(), n_);
   velocity_old_.upload(h.velocity_old.data(), n_);
   density_old_.upload(h.density_old.data(), n_);
-  if (!position_old_.empty()) position_old_.upload(h.position_old.data(), n_);
+  // (r^n is not state between steps: the device's, if any, is set by the next predictor.)
+  if (!position_old_.empty() && h.position_old.size() == n_) position_old_.upload(h.position_old.data(), n_);
   id_.upload(h.id.data(), n_);
   mk_.upload(h.mk.data(), n_);
   kind_.upload(h.kind.data(), n_);
   // The reference positions of the moving particles, looked up by id.
-  std::vector<std::uint32_t> moving;
-  std::uint32_t max_id = 0;
-  for (std::size_t i = 0; i < n_; ++i) {
-    max_id = std::max(max_id, h.id[i]);
-    if (h.kind[i] == ParticleKind::MovingBound) moving.push_back(static_cast<std::uint32_t>(i));
-  }
+  const MovingReferences& moving = h.moving;
   if (moving.empty()) {
     moving_slot_by_id_.release();
     moving_reference_.release();
   } else {
-    std::vector<int> slot(static_cast<std::size_t>(max_id) + 1, -1);
+    std::vector<int> slot(static_cast<std::size_t>(moving.id.back()) + 1, -1);
     std::vector<Point3Raw> reference(moving.size());
     for (std::size_t k = 0; k < moving.size(); ++k) {
-      slot[h.id[moving[k]]] = static_cast<int>(k);
-      for (int a = 0; a < 3; ++a) reference[k].x[a] = h.reference[moving[k]][a];
+      slot[moving.id[k]] = static_cast<int>(k);
+      for (int a = 0; a < 3; ++a) reference[k].x[a] = moving.position[k][a];
     }
     moving_slot_by_id_.allocate(slot.size());
     moving_slot_by_id_.upload(slot.data(), slot.size());
@@ -170,10 +166,7 @@ void CudaBackend<D>::upload_all() {
 template <int D>
 void CudaBackend<D>::sync_to_host() {
   ParticleArrays<D>& h = host_;
-  // The host's reference positions are the particles' own, by id: a sort
-  // on the device permutes the particles, so keep them with their ids.
-  std::vector<std::uint32_t> old_id = h.id;
-  std::vector<Point3> old_reference = h.reference;
+  // (The moving references are by id: the device's sorts leave them valid.)
   h.resize(n_);
   position_.download(h.position.data(), n_);
   velocity_.download(h.velocity.data(), n_);
@@ -185,17 +178,14 @@ void CudaBackend<D>::sync_to_host() {
   kind_.download(h.kind.data(), n_);
   acceleration_.download(h.acceleration.data(), n_);
   density_rate_.download(h.density_rate.data(), n_);
-  // Verlet keeps no r^n on the device: the host's copy is r, which is what
-  // the next step sets it to before using it.
-  if (!position_old_.empty())
+  // Verlet keeps no r^n on the device, nor then the host (between steps r^n
+  // is not state: every step sets it before using it).
+  if (!position_old_.empty()) {
+    h.position_old.resize(n_);
     position_old_.download(h.position_old.data(), n_);
-  else
-    h.position_old = h.position;
-  std::uint32_t max_id = 0;
-  for (std::uint32_t id : old_id) max_id = std::max(max_id, id);
-  std::vector<std::size_t> where(static_cast<std::size_t>(max_id) + 1, 0);
-  for (std::size_t k = 0; k < old_id.size(); ++k) where[old_id[k]] = k;
-  for (std::size_t i = 0; i < n_; ++i) h.reference[i] = old_reference[where[h.id[i]]];
+  } else {
+    h.position_old.clear();
+  }
 }
 
 template <int D>

@@ -127,7 +127,7 @@ __device__ DeviceSummary particle_summary(const DeviceParticles<D>& p, const Cel
                                           const std::uint32_t* begin, const PhysicsParams<D>& params,
                                           const PairConstants<D, typename Kernel::Scalar>& pair,
                                           const Kernel& kernel, std::uint32_t i) {
-  const RatesInput<D> in{p.position, p.velocity, p.density, nullptr, p.sound_speed, p.pressure_term, p.kind};
+  const RatesInput<D> in{p.position, p.velocity, p.density, p.sound_speed, p.pressure_term, p.kind};
   const ParticleRates<D> r = particle_rates(in, shape, begin, params, pair, kernel, i);
   p.acceleration[i] = r.acceleration;
   p.density_rate[i] = r.density_rate;
