@@ -41,8 +41,17 @@ void check_against_brute_force(std::size_t n, Real support, unsigned seed, int r
   std::vector<std::uint32_t> check = order;
   std::sort(check.begin(), check.end());
   for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(check[k], k);
-  for (std::size_t k = 1; k < n; ++k)
+  // Stable: within a cell the particles keep their order (the GPU's radix
+  // sort is stable too, and the parity test needs the same neighbour order).
+  for (std::size_t k = 1; k < n; ++k) {
     ASSERT_LE(shape.cell_of(sorted[k - 1]), shape.cell_of(sorted[k]));
+    if (shape.cell_of(sorted[k - 1]) == shape.cell_of(sorted[k])) ASSERT_LT(order[k - 1], order[k]);
+  }
+  for (std::int64_t c = 0; c < shape.cell_count(); ++c) {
+    ASSERT_LE(grid.begin[c], grid.begin[c + 1]);
+    for (std::uint32_t k = grid.begin[c]; k < grid.begin[c + 1]; ++k) ASSERT_EQ(shape.cell_of(sorted[k]), c);
+  }
+  ASSERT_EQ(grid.begin[shape.cell_count()], n);
 
   const Real s2 = support * support;
   std::size_t pairs = 0;

@@ -67,30 +67,42 @@ template <int D>
 struct CellGrid {
   CellGridShape<D> shape;
   std::vector<std::uint32_t> begin;   // cell_count + 1 offsets into the sorted order
-  std::vector<std::uint32_t> cursor;  // scratch of the sort, kept to avoid reallocation
 };
 
-/// Stable counting sort of n positions into the grid. On return `order[k]` is
-/// the index (before sorting) of the k-th particle in cell order and `grid`
-/// holds the cell ranges.
+/// Stable counting sort of n positions into the grid, into caller-provided
+/// arrays of n entries (a solver lends it derived fields): on return
+/// `order[k]` is the index (before sorting) of the k-th particle in cell
+/// order and `grid` holds the cell ranges; `cell` is scratch. No array per
+/// cell beyond grid.begin: the particles are placed from the last, each at
+/// the end of its cell's remaining range, which leaves begin[c + 1] at the
+/// start of cell c, and one shift down restores the offsets.
+template <int D>
+void sort_into_cells(const Vec<D>* position, std::size_t n, const CellGridShape<D>& shape,
+                     CellGrid<D>& grid, std::uint32_t* order, std::uint32_t* cell) {
+  const std::int64_t cells = shape.cell_count();
+  grid.shape = shape;
+  grid.begin.assign(static_cast<std::size_t>(cells) + 1, 0);
+  std::uint32_t* begin = grid.begin.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = static_cast<std::uint32_t>(shape.cell_of(position[i]));
+    cell[i] = c;
+    ++begin[c + 1];
+  }
+  for (std::int64_t c = 0; c < cells; ++c) begin[c + 1] += begin[c];
+  for (std::size_t i = n; i-- > 0;) order[--begin[cell[i] + 1]] = static_cast<std::uint32_t>(i);
+  // begin[c + 1] is now the start of cell c: shift down by one.
+  for (std::int64_t c = 0; c < cells; ++c) begin[c] = begin[c + 1];
+  begin[cells] = static_cast<std::uint32_t>(n);
+}
+
+/// The same with the order and the scratch in vectors (resized to n).
 template <int D>
 void sort_into_cells(const Vec<D>* position, std::size_t n, const CellGridShape<D>& shape,
                      CellGrid<D>& grid, std::vector<std::uint32_t>& order,
                      std::vector<std::uint32_t>& cell_scratch) {
-  const std::int64_t cells = shape.cell_count();
-  grid.shape = shape;
-  grid.begin.assign(static_cast<std::size_t>(cells) + 1, 0);
-  cell_scratch.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<std::uint32_t>(shape.cell_of(position[i]));
-    cell_scratch[i] = c;
-    ++grid.begin[c + 1];
-  }
-  for (std::int64_t c = 0; c < cells; ++c) grid.begin[c + 1] += grid.begin[c];
   order.resize(n);
-  grid.cursor.assign(grid.begin.begin(), grid.begin.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    order[grid.cursor[cell_scratch[i]]++] = static_cast<std::uint32_t>(i);
+  cell_scratch.resize(n);
+  sort_into_cells(position, n, shape, grid, order.data(), cell_scratch.data());
 }
 
 /// Calls row(b, e) for every contiguous range [b, e) of sorted particles in

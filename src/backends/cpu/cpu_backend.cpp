@@ -26,9 +26,18 @@ CpuBackend<D>::CpuBackend(ParticleArrays<D> particles) : particles_(std::move(pa
 
 template <int D>
 void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
-  sort_into_cells(particles_.position.data(), particles_.size(), shape, grid_, order_,
-                  cell_scratch_);
-  const std::int64_t n = static_cast<std::int64_t>(particles_.size());
+  // The order and the sort's scratch live in two derived fields (4 B per
+  // particle at least each), rewritten by compute_rates after every sort:
+  // the displacements left in sound_speed by the last integration have been
+  // read by then (exclusions come at the end of a step, sorts at the start).
+  const std::size_t count = particles_.size();
+  particles_.sound_speed.resize(count);
+  particles_.pressure_term.resize(count);
+  static_assert(sizeof(particles_.sound_speed[0]) >= sizeof(std::uint32_t));
+  auto* order = reinterpret_cast<std::uint32_t*>(particles_.sound_speed.data());
+  sort_into_cells(particles_.position.data(), count, shape, grid_, order,
+                  reinterpret_cast<std::uint32_t*>(particles_.pressure_term.data()));
+  const std::int64_t n = static_cast<std::int64_t>(count);
   // Each field is gathered into one shared scratch buffer and copied back:
   // one field's worth of extra memory instead of a second copy of all of
   // them. The buffer is the acceleration array: as large as the largest
@@ -36,7 +45,6 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
   // before anything reads it).
   particles_.acceleration.resize(particles_.size());
   void* scratch = particles_.acceleration.data();
-  const std::uint32_t* order = order_.data();
   // One parallel region for all fields; each loop is an orphaned work-share.
 #pragma omp parallel if (n >= kMinParallelSize)
   ParticleArrays<D>::for_each_carried_field(particles_, particles_, [&](auto& field, auto&) {

@@ -53,7 +53,6 @@ class CpuBackend final : public Backend<D> {
 
   ParticleArrays<D> particles_;
   CellGrid<D> grid_;
-  std::vector<std::uint32_t> order_, cell_scratch_;
   FastRatesScratch<D> fast_;
   CpuForceLoop force_loop_ = default_cpu_force_loop();
 };
