@@ -108,8 +108,8 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k) {
       ASSERT_EQ(a.id[k], b.id[k]);
-      for (int c = 0; c < D; ++c) ASSERT_EQ(a.acceleration[k][c], b.acceleration[k][c]) << "k " << k;
-      ASSERT_EQ(a.density_rate[k], b.density_rate[k]) << "k " << k;
+      for (int c = 0; c < D; ++c) ASSERT_EQ(a.acceleration_at(k)[c], b.acceleration_at(k)[c]) << "k " << k;
+      ASSERT_EQ(a.density_rate_at(k), b.density_rate_at(k)) << "k " << k;
     }
     EXPECT_GT(rr.max_acceleration, 20.0);  // not vacuous: the random state gives large forces
   }
@@ -214,8 +214,8 @@ TEST(FastLoop, DenseClusterEqualsReference) {
       const ParticleArrays<3>& a = fast.host_particles();
       const ParticleArrays<3>& b = reference.host_particles();
       for (std::size_t k = 0; k < a.size(); ++k) {
-        for (int c = 0; c < 3; ++c) ASSERT_EQ(a.acceleration[k][c], b.acceleration[k][c]) << "k " << k;
-        ASSERT_EQ(a.density_rate[k], b.density_rate[k]) << "k " << k;
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(a.acceleration_at(k)[c], b.acceleration_at(k)[c]) << "k " << k;
+        ASSERT_EQ(a.density_rate_at(k), b.density_rate_at(k)) << "k " << k;
       }
     }
 }

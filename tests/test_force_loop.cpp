@@ -145,7 +145,8 @@ void compare_with_brute_force(int kernel, int viscosity, int diffusion) {
   // double sums of ~100 terms err by ~1e-14 relative, so 1e-9 m/s2 and
   // 1e-7 kg/m3/s (1e-12 relative) catch any missed or doubled pair.
   // Mixed: each pair's inputs are rounded to float (relative error u =
-  // 2^-24 each) and its terms take at most ~40 float operations (the
+  // 2^-24 each; the stored sound speeds and P/rho^2 are floats, one more u,
+  // and so is the stored rate, half a u of the sum) and its terms take at most ~40 float operations (the
   // Fourtakas term the longest: distance, kernel, the 8-term series of
   // rho^H, psi, the quotient), each adding at most u of the magnitudes
   // involved; the double sum adds nothing at this scale. So a rate errs by
@@ -157,12 +158,12 @@ void compare_with_brute_force(int kernel, int viscosity, int diffusion) {
     const std::uint32_t id = p.id[k];
     for (int a = 0; a < D; ++a) {
       const Real tol = precision == PairPrecision::Double ? 1e-9 : 64 * u * acc_abs[id][a];
-      ASSERT_NEAR(p.acceleration[k][a], acc[id][a], tol) << "id " << id;
-      worst = std::max(worst, std::abs(p.acceleration[k][a] - acc[id][a]) / (u * acc_abs[id][a]));
+      ASSERT_NEAR(p.acceleration_at(k)[a], acc[id][a], tol) << "id " << id;
+      worst = std::max(worst, std::abs(p.acceleration_at(k)[a] - acc[id][a]) / (u * acc_abs[id][a]));
     }
     const Real tol = precision == PairPrecision::Double ? 1e-7 : 64 * u * drho_abs[id];
-    ASSERT_NEAR(p.density_rate[k], drho[id], tol) << "id " << id;
-    worst = std::max(worst, std::abs(p.density_rate[k] - drho[id]) / (u * drho_abs[id]));
+    ASSERT_NEAR(p.density_rate_at(k), drho[id], tol) << "id " << id;
+    worst = std::max(worst, std::abs(p.density_rate_at(k) - drho[id]) / (u * drho_abs[id]));
   }
   // Mixed: the float path did run (its error is visible) and stays within
   // the bound (measured: a few u).
@@ -184,9 +185,14 @@ TEST(ForceLoop, EqualsBruteForce3DCubicFourtakasFull) { compare_with_brute_force
 
 /// A closed fluid-only system (no boundaries, no gravity): pair forces are
 /// antisymmetric, so total momentum stays at its initial value up to the
-/// round-off of summing N terms, over many symplectic steps.
+/// round-off of summing N terms, over many steps. In each pair precision:
+/// the float pair terms are antisymmetric too (each side forms its inputs
+/// by the same operations, negated exactly), but in mixed precision the
+/// rates are stored in float, which rounds each particle's summed
+/// acceleration by up to 2^-24 of it: the bound adds that, accumulated over
+/// the steps, so only a real asymmetry can exceed it.
 template <int D>
-void check_momentum_conservation(StepAlgorithm algorithm) {
+void check_momentum_conservation(StepAlgorithm algorithm, PairPrecision precision) {
   InitialParticles initial;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -213,6 +219,7 @@ void check_momentum_conservation(StepAlgorithm algorithm) {
   s.domain_max = {1.3, 1.3, 1.3};
   s.time_out = 1;
   s.dt_min = 1e-7;
+  s.pair_precision = static_cast<int>(precision);
   Simulation<D> sim(s, initial, "cpu");
   auto momentum = [&](double& magnitude) {
     const ParticleArrays<D>& p = sim.particles();
@@ -226,18 +233,36 @@ void check_momentum_conservation(StepAlgorithm algorithm) {
   };
   double scale0;
   const Vec<D> p0 = momentum(scale0);
-  for (int step = 0; step < 200; ++step) sim.step();
+  // The float storage's share: a step changes v by at most 2 dt a (Verlet's
+  // v^{n-1} + 2 dt a^n; the symplectic corrector's dt a^{n+1/2}), from the
+  // rates left by the step's last evaluation, each stored within 2^-24 |a|.
+  Vec<D> storage = Vec<D>::zero();
+  for (int step = 0; step < 200; ++step) {
+    const Real dt = sim.step().dt;
+    if (precision == PairPrecision::Double) continue;
+    const ParticleArrays<D>& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int a = 0; a < D; ++a) storage[a] += 2 * dt * 0x1p-24 * std::fabs(p.acceleration_at(i)[a]);
+  }
   double scale;
   const Vec<D> p1 = momentum(scale);
   EXPECT_EQ(sim.counters().excluded_fluid, 0);
   // Round-off: each step adds N pair sums of relative error ~1e-16; 200 steps
   // of ~1000 particles stay below 1e-12 of sum |v|.
-  for (int a = 0; a < D; ++a) EXPECT_NEAR(p1[a], p0[a], 1e-12 * scale0) << "axis " << a;
+  for (int a = 0; a < D; ++a) EXPECT_NEAR(p1[a], p0[a], 1e-12 * scale0 + storage[a]) << "axis " << a;
+  if (precision == PairPrecision::Mixed)  // the float storage's bound is not vacuous
+    for (int a = 0; a < D; ++a) EXPECT_LT(storage[a], 1e-5 * scale0) << "axis " << a;
   EXPECT_GT(std::abs(scale - scale0), 1e-6 * scale0);  // the particles did interact
 }
 
-TEST(Momentum, ConservedClosedSystem2DSymplectic) { check_momentum_conservation<2>(StepAlgorithm::Symplectic); }
-TEST(Momentum, ConservedClosedSystem3DVerlet) { check_momentum_conservation<3>(StepAlgorithm::Verlet); }
+TEST(Momentum, ConservedClosedSystem2DSymplectic) {
+  check_momentum_conservation<2>(StepAlgorithm::Symplectic, PairPrecision::Double);
+  check_momentum_conservation<2>(StepAlgorithm::Symplectic, PairPrecision::Mixed);
+}
+TEST(Momentum, ConservedClosedSystem3DVerlet) {
+  check_momentum_conservation<3>(StepAlgorithm::Verlet, PairPrecision::Double);
+  check_momentum_conservation<3>(StepAlgorithm::Verlet, PairPrecision::Mixed);
+}
 
 }  // namespace
 }  // namespace damsph

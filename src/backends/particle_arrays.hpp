@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -48,6 +49,26 @@ struct MovingReferences {
   const Point3& of(std::uint32_t particle_id) const { return position[slot(particle_id)]; }
 };
 
+/// The fields derived at every evaluation of the rates (not saved), in the
+/// scalar T of the run's pair terms: float in mixed precision (24 B per
+/// particle in 3D instead of 48), double with double pair terms. Pressure is
+/// not kept: outputs compute it from the density (Simulation::pressure).
+template <int D, class T>
+struct DerivedFields {
+  std::vector<T> sound_speed;          // m/s; after an integration, |r^{n+1} - r^n|^2 (m2)
+  std::vector<T> pressure_term;        // P / rho^2 (m5/(kg s2)), the pressure force's factor
+  std::vector<Vec<D, T>> acceleration; // m/s2, gravity included (fluid only)
+  std::vector<T> density_rate;         // kg/m3/s
+
+  void resize(std::size_t n) {
+    sound_speed.resize(n);
+    pressure_term.resize(n);
+    acceleration.resize(n);
+    density_rate.resize(n);
+  }
+  void release() { *this = DerivedFields{}; }
+};
+
 template <int D>
 struct ParticleArrays {
   // State carried from step to step (saved in checkpoints, permuted by sorts).
@@ -65,22 +86,59 @@ struct ParticleArrays {
   std::vector<Vec<D>> position_old;
   MovingReferences moving;           // by id, not per particle
 
-  // Derived at every evaluation of the rates (not saved). Pressure is not
-  // kept: outputs compute it from the density (Simulation::pressure).
-  std::vector<Real> sound_speed;     // m/s; after an integration, |r^{n+1} - r^n|^2 (m2)
-  std::vector<Real> pressure_term;   // P / rho^2 (m5/(kg s2)), the pressure force's factor
-  std::vector<Vec<D>> acceleration;  // m/s2, gravity included (fluid only)
-  std::vector<Real> density_rate;    // kg/m3/s
+  // Derived: one of the two sets is in use (derived_in_float), the other empty.
+  DerivedFields<D, float> derived_float;
+  DerivedFields<D, Real> derived_double;
+  bool derived_in_float = true;
 
   std::size_t size() const { return position.size(); }
 
-  /// Resizes every per-particle field (position_old only if in use).
+  /// Resizes every per-particle field (position_old only if in use, the
+  /// derived set in use only).
   void resize(std::size_t n) {
     resize_state(n);
-    sound_speed.resize(n);
-    pressure_term.resize(n);
-    acceleration.resize(n);
-    density_rate.resize(n);
+    if (derived_in_float)
+      derived_float.resize(n);
+    else
+      derived_double.resize(n);
+  }
+
+  /// Puts the derived fields in T (allocated for every particle, the other
+  /// set freed) and returns them.
+  template <class T>
+  DerivedFields<D, T>& use_derived() {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, Real>);
+    derived_in_float = std::is_same_v<T, float>;
+    DerivedFields<D, T>& d = derived<T>();
+    if constexpr (std::is_same_v<T, float>)
+      derived_double.release();
+    else
+      derived_float.release();
+    d.resize(size());
+    return d;
+  }
+  template <class T>
+  DerivedFields<D, T>& derived() {
+    if constexpr (std::is_same_v<T, float>)
+      return derived_float;
+    else
+      return derived_double;
+  }
+  /// f(the derived set in use).
+  template <class F>
+  decltype(auto) visit_derived(F&& f) {
+    return derived_in_float ? f(derived_float) : f(derived_double);
+  }
+  template <class F>
+  decltype(auto) visit_derived(F&& f) const {
+    return derived_in_float ? f(derived_float) : f(derived_double);
+  }
+  /// The rates of particle i in double, from the set in use.
+  Vec<D> acceleration_at(std::size_t i) const {
+    return visit_derived([&](const auto& d) { return vec_cast<Real>(d.acceleration[i]); });
+  }
+  Real density_rate_at(std::size_t i) const {
+    return visit_derived([&](const auto& d) { return Real(d.density_rate[i]); });
   }
 
   /// Resizes the carried fields only (position_old only if in use).

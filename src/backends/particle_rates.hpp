@@ -17,14 +17,15 @@
 
 namespace damsph {
 
-/// Read-only views of the fields the rates need (host or device memory).
-template <int D>
+/// Read-only views of the fields the rates need (host or device memory);
+/// the derived fields in their scalar S (read as doubles).
+template <int D, class S = Real>
 struct RatesInput {
   const Vec<D>* position;
   const Vec<D>* velocity;
   const Real* density;
-  const Real* sound_speed;
-  const Real* pressure_term;
+  const S* sound_speed;
+  const S* pressure_term;
   const ParticleKind* kind;
 };
 
@@ -60,9 +61,9 @@ DAMSPH_HD inline void neighbour_image(const Vec<D>* position, const Vec<D>* velo
 /// The rates of particle i. The pair terms are evaluated in the kernel's
 /// scalar (Kernel::Scalar, with c the constants in it: pair_constants of
 /// params); the neighbour test and the sums are double.
-template <int D, class Kernel>
+template <int D, class Kernel, class S>
 DAMSPH_HD inline ParticleRates<D> particle_rates(
-    const RatesInput<D>& p, const CellGridShape<D>& shape, const std::uint32_t* begin,
+    const RatesInput<D, S>& p, const CellGridShape<D>& shape, const std::uint32_t* begin,
     const PhysicsParams<D>& params, const PairConstants<D, typename Kernel::Scalar>& c,
     const Kernel& kernel, std::uint32_t i) {
   using T = typename Kernel::Scalar;

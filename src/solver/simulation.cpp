@@ -244,10 +244,11 @@ void Simulation<D>::fail_non_finite(std::int64_t index, const char* stage) {
   std::size_t origin = static_cast<std::size_t>(index);
   for (std::size_t k = 0; k < p.size(); ++k) {
     bool state = std::isfinite(p.density[k]);
-    bool rates = std::isfinite(p.density_rate[k]);
+    bool rates = std::isfinite(p.density_rate_at(k));
+    const Vec<D> acceleration = p.acceleration_at(k);
     for (int a = 0; a < D; ++a) {
       state = state && std::isfinite(p.position[k][a]) && std::isfinite(p.velocity[k][a]);
-      rates = rates && std::isfinite(p.acceleration[k][a]);
+      rates = rates && std::isfinite(acceleration[a]);
     }
     if (!state) {
       if (bad_state.empty()) origin = k;

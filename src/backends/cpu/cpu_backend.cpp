@@ -26,42 +26,60 @@ CpuBackend<D>::CpuBackend(ParticleArrays<D> particles) : particles_(std::move(pa
 
 template <int D>
 void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
+  const std::size_t count = particles_.size();
+  const std::int64_t n = static_cast<std::int64_t>(count);
   // The order and the sort's scratch live in two derived fields (4 B per
   // particle at least each), rewritten by compute_rates after every sort:
   // the displacements left in sound_speed by the last integration have been
   // read by then (exclusions come at the end of a step, sorts at the start).
-  const std::size_t count = particles_.size();
-  particles_.sound_speed.resize(count);
-  particles_.pressure_term.resize(count);
-  static_assert(sizeof(particles_.sound_speed[0]) >= sizeof(std::uint32_t));
-  auto* order = reinterpret_cast<std::uint32_t*>(particles_.sound_speed.data());
-  sort_into_cells(particles_.position.data(), count, shape, grid_, order,
-                  reinterpret_cast<std::uint32_t*>(particles_.pressure_term.data()));
-  const std::int64_t n = static_cast<std::int64_t>(count);
-  // Each field is gathered into one shared scratch buffer and copied back:
-  // one field's worth of extra memory instead of a second copy of all of
-  // them. The buffer is the acceleration array: as large as the largest
-  // carried field, and derived (compute_rates rewrites it after every sort,
-  // before anything reads it).
-  particles_.acceleration.resize(particles_.size());
-  void* scratch = particles_.acceleration.data();
+  std::uint32_t* order = nullptr;
+  particles_.visit_derived([&](auto& d) {
+    static_assert(sizeof(d.sound_speed[0]) >= sizeof(std::uint32_t));
+    d.sound_speed.resize(count);
+    d.pressure_term.resize(count);
+    order = reinterpret_cast<std::uint32_t*>(d.sound_speed.data());
+    sort_into_cells(particles_.position.data(), count, shape, grid_, order,
+                    reinterpret_cast<std::uint32_t*>(d.pressure_term.data()));
+  });
+  // Each field is gathered into a scratch and copied back: no second copy
+  // of the fields. The scratch is the fast loop's per-axis copy of the
+  // positions (D doubles per particle, rewritten by compute_rates before it
+  // reads them): a vector field goes one component per array, any other
+  // field (8 B at most) into the first.
+  Real* scratch[D];
+  for (int a = 0; a < D; ++a) {
+    fast_.coordinate[a].resize(count);
+    scratch[a] = fast_.coordinate[a].data();
+  }
   // One parallel region for all fields; each loop is an orphaned work-share.
 #pragma omp parallel if (n >= kMinParallelSize)
   ParticleArrays<D>::for_each_carried_field(particles_, particles_, [&](auto& field, auto&) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    static_assert(sizeof(T) <= sizeof(Vec<D>) && alignof(T) <= alignof(Vec<D>) && std::is_trivially_copyable_v<T>);
-    T* out = static_cast<T*>(scratch);
     T* data = field.data();
+    if constexpr (std::is_same_v<T, Vec<D>>) {
 #pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) out[k] = data[order[k]];
+      for (std::int64_t k = 0; k < n; ++k) {
+        const Vec<D> v = data[order[k]];
+        for (int a = 0; a < D; ++a) scratch[a][k] = v[a];
+      }
 #pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) data[k] = out[k];
+      for (std::int64_t k = 0; k < n; ++k)
+        for (int a = 0; a < D; ++a) data[k][a] = scratch[a][k];
+    } else {
+      static_assert(sizeof(T) <= sizeof(Real) && alignof(T) <= alignof(Real) && std::is_trivially_copyable_v<T>);
+      T* out = reinterpret_cast<T*>(scratch[0]);
+#pragma omp for schedule(static)
+      for (std::int64_t k = 0; k < n; ++k) out[k] = data[order[k]];
+#pragma omp for schedule(static)
+      for (std::int64_t k = 0; k < n; ++k) data[k] = out[k];
+    }
   });
 }
 
 template <int D>
 template <class T>
 RateSummary CpuBackend<D>::rates_in(const PhysicsParams<D>& params) {
+  particles_.template use_derived<T>();
   if (force_loop_ == CpuForceLoop::Reference) {
     if (params.kernel == KernelType::CubicSpline)
       return compute_rates_with(particles_, grid_, params, CubicSpline<D, T>::make(params.h));
@@ -81,20 +99,26 @@ RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
   return rates_in<Real>(params);
 }
 
+// The integrators read the rates in the derived fields' scalar, as doubles
+// (a float converts exactly), and leave |r^{n+1} - r^n|^2 in sound_speed
+// for flag_exclusions (free until the next rates).
+
 template <int D>
 void CpuBackend<D>::symplectic_predictor(Real dt, Real rho0) {
   ParticleArrays<D>& p = particles_;
   p.position_old.resize(p.size());  // kept from now on (the sort permutes it)
   const std::int64_t n = static_cast<std::int64_t>(p.size());
+  p.visit_derived([&](auto& d) {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
-  for (std::int64_t i = 0; i < n; ++i) {
-    p.position_old[i] = p.position[i];
-    p.velocity_old[i] = p.velocity[i];
-    p.density_old[i] = p.density[i];
-    symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.position_old[i],
-                              p.velocity_old[i], p.density_old[i], p.acceleration[i],
-                              p.density_rate[i], p.position[i], p.velocity[i], p.density[i]);
-  }
+    for (std::int64_t i = 0; i < n; ++i) {
+      p.position_old[i] = p.position[i];
+      p.velocity_old[i] = p.velocity[i];
+      p.density_old[i] = p.density[i];
+      symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.position_old[i],
+                                p.velocity_old[i], p.density_old[i], vec_cast<Real>(d.acceleration[i]),
+                                Real(d.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
+    }
+  });
 }
 
 template <int D>
@@ -103,29 +127,33 @@ void CpuBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
   if (p.position_old.size() != p.size())
     throw std::logic_error("CpuBackend::symplectic_corrector before the predictor");
   const std::int64_t n = static_cast<std::int64_t>(p.size());
+  p.visit_derived([&](auto& d) {
+    using S = typename std::decay_t<decltype(d.sound_speed)>::value_type;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
-  for (std::int64_t i = 0; i < n; ++i) {
-    symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.position_old[i],
-                              p.velocity_old[i], p.density_old[i], p.acceleration[i],
-                              p.density_rate[i], p.position[i], p.velocity[i], p.density[i]);
-    p.sound_speed[i] = norm2(p.position[i] - p.position_old[i]);  // for flag_exclusions
-  }
+    for (std::int64_t i = 0; i < n; ++i) {
+      symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.position_old[i],
+                                p.velocity_old[i], p.density_old[i], vec_cast<Real>(d.acceleration[i]),
+                                Real(d.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
+      d.sound_speed[i] = static_cast<S>(norm2(p.position[i] - p.position_old[i]));
+    }
+  });
 }
 
 template <int D>
 void CpuBackend<D>::verlet_step(Real dt, bool euler, Real rho0, bool mirror_y0) {
   ParticleArrays<D>& p = particles_;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
+  p.visit_derived([&](auto& d) {
+    using S = typename std::decay_t<decltype(d.sound_speed)>::value_type;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Vec<D> before = p.position[i];
-    verlet_step_particle(p.kind[i] == ParticleKind::Fluid, dt, euler, rho0, mirror_y0, p.position[i],
-                         p.velocity[i], p.velocity_old[i], p.density[i], p.density_old[i],
-                         p.acceleration[i], p.density_rate[i]);
-    // Verlet keeps no r^n: the displacement the exclusions test goes to
-    // sound_speed, free until the next rates (as in the corrector).
-    p.sound_speed[i] = norm2(p.position[i] - before);
-  }
+    for (std::int64_t i = 0; i < n; ++i) {
+      const Vec<D> before = p.position[i];  // Verlet keeps no r^n
+      verlet_step_particle(p.kind[i] == ParticleKind::Fluid, dt, euler, rho0, mirror_y0, p.position[i],
+                           p.velocity[i], p.velocity_old[i], p.density[i], p.density_old[i],
+                           vec_cast<Real>(d.acceleration[i]), Real(d.density_rate[i]));
+      d.sound_speed[i] = static_cast<S>(norm2(p.position[i] - before));
+    }
+  });
 }
 
 template <int D>
@@ -163,6 +191,9 @@ void CpuBackend<D>::flag_exclusions(const ExclusionLimits<D>& limits,
   reason.clear();
   const ParticleArrays<D>& p = particles_;
   const Real max_move2 = limits.max_displacement * limits.max_displacement;
+  const auto moved2 = [&](std::size_t i) {
+    return p.visit_derived([&](const auto& d) { return Real(d.sound_speed[i]); });
+  };
   // Serial scan: cheap next to the rates and keeps the list in ascending order.
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != ParticleKind::Fluid) continue;
@@ -179,7 +210,7 @@ void CpuBackend<D>::flag_exclusions(const ExclusionLimits<D>& limits,
           (p.density[i] < limits.density_min || p.density[i] > limits.density_max))
         why = ExclusionReason::DensityOutOfRange;
       // |r^{n+1} - r^n|^2, left in sound_speed by the integration
-      if (why == ExclusionReason::None && p.sound_speed[i] > max_move2)
+      if (why == ExclusionReason::None && moved2(i) > max_move2)
         why = ExclusionReason::TooFast;
     }
     if (why != ExclusionReason::None) {

@@ -92,8 +92,8 @@ struct RowSources {
   const Real* coordinate[D];
   const Vec<D>* velocity;
   const Real* density;
-  const Real* pressure_term;
-  const Real* sound;
+  const float* pressure_term;  // the derived fields, in float (the fused rows' precision)
+  const float* sound;
   const std::uint8_t* fluid;
 };
 
@@ -202,8 +202,8 @@ inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
 template <int D, class T>
 inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32_t* nb,
                        std::uint32_t m, bool mirrored, const Vec<D>* position,
-                       const Vec<D>* velocity, const Real* density, const Real* pressure_term,
-                       const Real* sound, const std::uint8_t* fluid, NeighbourBlock<D, T>& blk) {
+                       const Vec<D>* velocity, const Real* density, const T* pressure_term,
+                       const T* sound, const std::uint8_t* fluid, NeighbourBlock<D, T>& blk) {
   const Real sign = mirrored ? Real(-1) : Real(1);
   // Two passes: the vectors, then the scalars (fewer live pointers per loop,
   // so none of them is spilled to the stack). The mirror image of j has
@@ -221,8 +221,8 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
     blk.rho_b[k] = static_cast<T>(density[j]);
     blk.rho_diff[k] = static_cast<T>(a.density - density[j]);
     blk.rho_sum[k] = static_cast<T>(a.density + density[j]);
-    blk.pressure_sum[k] = static_cast<T>(a.pressure_term + pressure_term[j]);
-    blk.sound_sum[k] = static_cast<T>(a.sound_speed + sound[j]);
+    blk.pressure_sum[k] = static_cast<T>(a.pressure_term + Real(pressure_term[j]));
+    blk.sound_sum[k] = static_cast<T>(a.sound_speed + Real(sound[j]));
     blk.fluid[k] = fluid[j] != 0 ? T(1) : T(0);
   }
   pad_block(blk, m);
@@ -359,12 +359,15 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
   scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
   const TaitEos& eos = params.eos;
-  // The equation of state and the per-axis copies of the positions.
+  // The derived fields in T (ParticleArrays::use_derived of it first).
+  DerivedFields<D, T>& d = p.template derived<T>();
+  // The equation of state (in double, stored in T) and the per-axis copies
+  // of the positions.
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
     const Real rho = p.density[i];
-    p.sound_speed[i] = eos.sound_speed(rho);
-    p.pressure_term[i] = eos.pressure(rho) / (rho * rho);
+    d.sound_speed[i] = static_cast<T>(eos.sound_speed(rho));
+    d.pressure_term[i] = static_cast<T>(eos.pressure(rho) / (rho * rho));
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
     scratch.fluid[i] = p.kind[i] == ParticleKind::Fluid ? 1 : 0;
   }
@@ -377,8 +380,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const Vec<D>* position = p.position.data();
   const Vec<D>* velocity = p.velocity.data();
   const Real* density = p.density.data();
-  const Real* sound = p.sound_speed.data();
-  const Real* pressure_term = p.pressure_term.data();
+  const T* sound = d.sound_speed.data();
+  const T* pressure_term = d.pressure_term.data();
   const std::uint8_t* fluid = scratch.fluid.data();
   const std::uint32_t* fluid_before = scratch.fluid_before.data();
   const std::uint32_t* begin = grid.begin.data();
@@ -388,8 +391,10 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   for (int a = 0; a < D; ++a) sources.coordinate[a] = coordinate[a];
   sources.velocity = velocity;
   sources.density = density;
-  sources.pressure_term = pressure_term;
-  sources.sound = sound;
+  if constexpr (std::is_same_v<T, float>) {
+    sources.pressure_term = pressure_term;
+    sources.sound = sound;
+  }
   sources.fluid = fluid;
 
   // The vectorised pair loop needs the hydrostatic term's series to hold for
@@ -500,18 +505,18 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
       if (i_fluid) {
         const Vec<D> acc = rates.acceleration + params.gravity;
         const Real density_rate = fluid_density_rate(params, rates);
-        p.acceleration[i] = acc;
-        p.density_rate[i] = density_rate;
+        d.acceleration[i] = vec_cast<T>(acc);
+        d.density_rate[i] = static_cast<T>(density_rate);
         const Real acc_mag = norm(acc);
         if (!(std::isfinite(acc_mag) && std::isfinite(density_rate))) non_finite = i;
         if (acc_mag > max_acc) max_acc = acc_mag;
         const Real dtf = force_time_step(params.h, acc_mag);
-        const Real dtc = courant_viscous_time_step(params.h, sound[i], rates.max_mu);
+        const Real dtc = courant_viscous_time_step(params.h, Real(sound[i]), rates.max_mu);
         if (dtf < min_force_dt) min_force_dt = dtf;
         if (dtc < min_courant_dt) min_courant_dt = dtc;
       } else {
-        p.acceleration[i] = Vec<D>::zero();
-        p.density_rate[i] = rates.density_rate;
+        d.acceleration[i] = Vec<D, T>::zero();
+        d.density_rate[i] = static_cast<T>(rates.density_rate);
         if (!std::isfinite(rates.density_rate)) non_finite = i;
       }
     }

@@ -18,25 +18,30 @@ namespace damsph {
 /// region costs more than the loop (and on a loaded machine much more).
 constexpr std::int64_t kMinParallelSize = 4096;
 
-/// Equation of state for every particle: sound speed and P / rho^2 from density.
-template <int D>
-void update_pressure(ParticleArrays<D>& p, const TaitEos& eos) {
+/// Equation of state for every particle: sound speed and P / rho^2 from
+/// density, in double, stored in the derived fields' scalar S.
+template <int D, class S>
+void update_pressure(const ParticleArrays<D>& p, DerivedFields<D, S>& d, const TaitEos& eos) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
     const Real rho = p.density[i];
-    p.sound_speed[i] = eos.sound_speed(rho);
-    p.pressure_term[i] = eos.pressure(rho) / (rho * rho);
+    d.sound_speed[i] = static_cast<S>(eos.sound_speed(rho));
+    d.pressure_term[i] = static_cast<S>(eos.pressure(rho) / (rho * rho));
   }
 }
 
+/// The reference loop; the derived fields in the pair terms' scalar
+/// (ParticleArrays::use_derived of it first).
 template <int D, class Kernel>
 RateSummary compute_rates_with(ParticleArrays<D>& p, const CellGrid<D>& grid,
                                const PhysicsParams<D>& params, const Kernel& kernel) {
-  update_pressure(p, params.eos);
+  using S = typename Kernel::Scalar;
+  DerivedFields<D, S>& d = p.template derived<S>();
+  update_pressure(p, d, params.eos);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
-  const RatesInput<D> in{p.position.data(),    p.velocity.data(),      p.density.data(),
-                         p.sound_speed.data(), p.pressure_term.data(), p.kind.data()};
+  const RatesInput<D, S> in{p.position.data(),    p.velocity.data(),      p.density.data(),
+                            d.sound_speed.data(), d.pressure_term.data(), p.kind.data()};
   const std::uint32_t* begin = grid.begin.data();
   const PairConstants<D, typename Kernel::Scalar> c =
       pair_constants<typename Kernel::Scalar>(params);
@@ -48,8 +53,8 @@ RateSummary compute_rates_with(ParticleArrays<D>& p, const CellGrid<D>& grid,
   for (std::int64_t i = 0; i < n; ++i) {
     const ParticleRates<D> r =
         particle_rates(in, grid.shape, begin, params, c, kernel, static_cast<std::uint32_t>(i));
-    p.acceleration[i] = r.acceleration;
-    p.density_rate[i] = r.density_rate;
+    d.acceleration[i] = vec_cast<S>(r.acceleration);
+    d.density_rate[i] = static_cast<S>(r.density_rate);
     if (!(std::isfinite(r.acceleration_norm) && std::isfinite(r.density_rate))) non_finite = i;
     if (r.acceleration_norm > max_acc) max_acc = r.acceleration_norm;
     if (r.force_dt < min_force_dt) min_force_dt = r.force_dt;

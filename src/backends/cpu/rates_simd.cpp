@@ -167,7 +167,8 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     rab[c] = blk.rab[c];
     vab_out[c] = blk.vab[c];
   }
-  const Real *density = src.density, *pressure_term = src.pressure_term, *sound = src.sound;
+  const Real* density = src.density;
+  const float *pressure_term = src.pressure_term, *sound = src.sound;
   const std::uint8_t* fluid_flags = src.fluid;
   float *rho_b = blk.rho_b, *rho_diff = blk.rho_diff, *rho_sum = blk.rho_sum;
   float *pressure_sum = blk.pressure_sum, *sound_sum = blk.sound_sum, *fluid_out = blk.fluid;
@@ -199,8 +200,11 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     append_kept(rho_b, m, keep, rho_j);
     append_kept(rho_diff, m, keep, _mm512_sub_pd(rho_a, rho_j));
     append_kept(rho_sum, m, keep, _mm512_add_pd(rho_a, rho_j));
-    append_kept(pressure_sum, m, keep, _mm512_add_pd(pt_a, _mm512_maskz_loadu_pd(live, pressure_term + k)));
-    append_kept(sound_sum, m, keep, _mm512_add_pd(c_a, _mm512_maskz_loadu_pd(live, sound + k)));
+    // The derived fields are floats: widened exactly, added in double as fill_block adds them.
+    const __m512d pt_j = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(live, pressure_term + k));
+    const __m512d c_j = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(live, sound + k));
+    append_kept(pressure_sum, m, keep, _mm512_add_pd(pt_a, pt_j));
+    append_kept(sound_sum, m, keep, _mm512_add_pd(c_a, c_j));
     // The 8 fluid flags (0 or 1; the array is padded by 8) as 1.0f or 0.0f.
     const __m128i flags = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(fluid_flags + k));
     const __m256 fluid = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(flags));

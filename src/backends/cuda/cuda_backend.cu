@@ -176,8 +176,10 @@ void CudaBackend<D>::sync_to_host() {
   id_.download(h.id.data(), n_);
   mk_.download(h.mk.data(), n_);
   kind_.download(h.kind.data(), n_);
-  acceleration_.download(h.acceleration.data(), n_);
-  density_rate_.download(h.density_rate.data(), n_);
+  // The host keeps the device's rates in double (the device's own precision).
+  DerivedFields<D, Real>& d = h.template use_derived<Real>();
+  acceleration_.download(d.acceleration.data(), n_);
+  density_rate_.download(d.density_rate.data(), n_);
   // Verlet keeps no r^n on the device, nor then the host (between steps r^n
   // is not state: every step sets it before using it).
   if (!position_old_.empty()) {
@@ -273,7 +275,7 @@ RateSummary CudaBackend<D>::rates_with(const PhysicsParams<D>& params, const Ker
   if (n_ == 0) return s;
   if (!sorted_) throw std::logic_error("CudaBackend::compute_rates before sort()");
   const cuda::DeviceParticles<D> p = view();
-  cuda::eos_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(p, params.eos);
+  cuda::eos_kernel<D, typename Kernel::Scalar><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(p, params.eos);
   DAMSPH_CUDA_LAUNCHED("eos_kernel");
   const unsigned int blocks = blocks_for(n_, cuda::kRatesBlock);
   const PairConstants<D, typename Kernel::Scalar> pair =

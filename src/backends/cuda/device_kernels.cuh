@@ -109,14 +109,22 @@ __global__ void gather_kernel(const T* in, T* out, const std::uint32_t* order, s
 
 // ---- rates --------------------------------------------------------------
 
-template <int D>
+/// The device keeps its derived fields in double; they are rounded through
+/// S, the scalar in which the CPU stores them (float in mixed precision,
+/// ParticleArrays' DerivedFields), so that both compute with the same values.
+template <class S>
+__device__ inline Real as_stored(Real x) {
+  return static_cast<Real>(static_cast<S>(x));
+}
+
+template <int D, class S>
 __global__ void eos_kernel(DeviceParticles<D> p, TaitEos eos) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
   const Real rho = p.density[i];
   const Real pressure = eos.pressure(rho);
-  p.sound_speed[i] = eos.sound_speed(rho);
-  p.pressure_term[i] = pressure / (rho * rho);
+  p.sound_speed[i] = as_stored<S>(eos.sound_speed(rho));
+  p.pressure_term[i] = as_stored<S>(pressure / (rho * rho));
 }
 
 /// The rates of particle i (backends/particle_rates.hpp, the body of the
@@ -129,8 +137,9 @@ __device__ DeviceSummary particle_summary(const DeviceParticles<D>& p, const Cel
                                           const Kernel& kernel, std::uint32_t i) {
   const RatesInput<D> in{p.position, p.velocity, p.density, p.sound_speed, p.pressure_term, p.kind};
   const ParticleRates<D> r = particle_rates(in, shape, begin, params, pair, kernel, i);
-  p.acceleration[i] = r.acceleration;
-  p.density_rate[i] = r.density_rate;
+  using S = typename Kernel::Scalar;  // the CPU's storage of the rates
+  for (int a = 0; a < D; ++a) p.acceleration[i][a] = as_stored<S>(r.acceleration[a]);
+  p.density_rate[i] = as_stored<S>(r.density_rate);
   DeviceSummary s = empty_summary();
   if (!(isfinite(r.acceleration_norm) && isfinite(r.density_rate))) s.non_finite = i;
   if (r.acceleration_norm > s.max_acceleration) s.max_acceleration = r.acceleration_norm;
