@@ -250,8 +250,9 @@ void check_momentum_conservation(StepAlgorithm algorithm, PairPrecision precisio
   // Round-off: each step adds N pair sums of relative error ~1e-16; 200 steps
   // of ~1000 particles stay below 1e-12 of sum |v|.
   for (int a = 0; a < D; ++a) EXPECT_NEAR(p1[a], p0[a], 1e-12 * scale0 + storage[a]) << "axis " << a;
-  if (precision == PairPrecision::Mixed)  // the float storage's bound is not vacuous
+  if (precision == PairPrecision::Mixed) {  // the float storage's bound is not vacuous
     for (int a = 0; a < D; ++a) EXPECT_LT(storage[a], 1e-5 * scale0) << "axis " << a;
+  }
   EXPECT_GT(std::abs(scale - scale0), 1e-6 * scale0);  // the particles did interact
 }
 

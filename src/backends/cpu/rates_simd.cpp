@@ -201,8 +201,8 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     append_kept(rho_diff, m, keep, _mm512_sub_pd(rho_a, rho_j));
     append_kept(rho_sum, m, keep, _mm512_add_pd(rho_a, rho_j));
     // The derived fields are floats: widened exactly, added in double as fill_block adds them.
-    const __m512d pt_j = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(live, pressure_term + k));
-    const __m512d c_j = _mm512_cvtps_pd(_mm256_maskz_loadu_ps(live, sound + k));
+    const __m512d pt_j = _mm512_maskz_cvtps_pd(live, _mm256_maskz_loadu_ps(live, pressure_term + k));
+    const __m512d c_j = _mm512_maskz_cvtps_pd(live, _mm256_maskz_loadu_ps(live, sound + k));
     append_kept(pressure_sum, m, keep, _mm512_add_pd(pt_a, pt_j));
     append_kept(sound_sum, m, keep, _mm512_add_pd(c_a, c_j));
     // The 8 fluid flags (0 or 1; the array is padded by 8) as 1.0f or 0.0f.
