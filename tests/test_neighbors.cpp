@@ -45,7 +45,9 @@ void check_against_brute_force(std::size_t n, Real support, unsigned seed, int r
   // sort is stable too, and the parity test needs the same neighbour order).
   for (std::size_t k = 1; k < n; ++k) {
     ASSERT_LE(shape.cell_of(sorted[k - 1]), shape.cell_of(sorted[k]));
-    if (shape.cell_of(sorted[k - 1]) == shape.cell_of(sorted[k])) ASSERT_LT(order[k - 1], order[k]);
+    if (shape.cell_of(sorted[k - 1]) == shape.cell_of(sorted[k])) {
+      ASSERT_LT(order[k - 1], order[k]);
+    }
   }
   for (std::int64_t c = 0; c < shape.cell_count(); ++c) {
     ASSERT_LE(grid.begin[c], grid.begin[c + 1]);
