@@ -76,8 +76,8 @@ void Simulation<D>::setup() {
   initial_fluid_ = fluid + counters_.excluded_fluid;
   // Cells of h (5^D cells searched: in 3D 42 % fewer candidate distances
   // than the 3^D cells of 2h) unless they would number more than 8 per
-  // particle of the case (the sort keeps two 4-byte offsets per cell, so
-  // 64 B per particle), as on a wide plain under a thin layer of water; then
+  // particle of the case (the sort keeps a 4-byte offset per cell, so
+  // 32 B per particle), as on a wide plain under a thin layer of water; then
   // cells of 2h. The choice depends on the case only (the particle count
   // counts the excluded ones), so a resumed run makes the same one.
   const double case_particles = static_cast<double>(p.size() + counters_.excluded_fluid);

@@ -24,7 +24,9 @@ namespace damsph {
 /// allocation once they have grown to the particle count).
 template <int D>
 struct FastRatesScratch {
-  std::vector<Real> coordinate[D];  // position[i][a], one array per axis
+  // position[i][a], one array per axis (between evaluations, the sort's
+  // permutation scratch: CpuBackend::sort)
+  std::vector<Real> coordinate[D];
   std::vector<std::uint8_t> fluid;  // 1 for a fluid particle
   std::vector<std::uint32_t> fluid_before;  // fluid particles in [0, i): rows without fluid are skipped
 };
