@@ -11,7 +11,8 @@
 //   a symplectic step needs it (Verlet does without: 167 B in 3D then),
 //   4 B per cell (cells of h: about 0.6 per particle in SPHERIC Test 2 at dp
 //   0.0053), the cub sort's temporary storage, and with moving
-//   boundaries 4 B per particle plus 24 B per moving particle.
+//   boundaries 4 B per id up to the largest moving one plus 24 B per
+//   moving particle.
 // The sort needs no second copy of the fields: the cub keys and values live
 // in pressure_term and sound_speed (recomputed after every sort), each field
 // is gathered into the rates buffer of its size (rates are recomputed too)
