@@ -8,6 +8,7 @@
 #include "io/io_error.hpp"
 #include "post/flow_boxes.hpp"
 #include "post/points_file.hpp"
+#include "post/snapshot_series.hpp"
 
 namespace damsph {
 namespace {
@@ -57,6 +58,41 @@ TEST(PostPointsFile, MalformedInputNamesFileAndLine) {
   EXPECT_NE(error_of(parse, "# nothing\n").find("defines no point"), std::string::npos);
   EXPECT_EQ(parse_point_option("0.5,0,0.25", "--point"), (Point3{0.5, 0, 0.25}));
   EXPECT_THROW(parse_point_option("0.5,0", "--point"), IoError);
+}
+
+// The run's constants as every post-processing tool reads them from a
+// snapshot: the kernel, rho0 and the symmetry plane from /Parameters as the
+// solver writes them, the particle mass as the solver computes it; a
+// snapshot without them is an error naming the file.
+TEST(PostRunConstants, FromHeaderAndParameters) {
+  SnapshotHeader head;
+  head.dimension = 3;
+  head.dp = 0.013;
+  head.h = 0.0225;
+  const KeyValues solver = {{"rho0", "1000"}, {"Kernel", "1 (cubic spline)"}, {"Symmetry", "1 (plane y = 0)"}};
+  const RunConstants c = run_constants(head, solver, "part_0001.h5");
+  EXPECT_EQ(c.kernel, 1);
+  EXPECT_EQ(c.rho0, 1000);
+  EXPECT_TRUE(c.mirror_y0);
+  EXPECT_EQ(c.particle_mass(), 1000 * (0.013 * 0.013 * 0.013));  // the solver's mass_fluid
+  EXPECT_FALSE(run_constants(head, {{"rho0", "1000"}, {"Kernel", "2 (Wendland C2)"}}, "f").mirror_y0);
+  head.dimension = 2;
+  EXPECT_FALSE(run_constants(head, solver, "f").mirror_y0);  // no symmetry plane in 2D
+  const auto message = [&](const KeyValues& kv) {
+    try {
+      run_constants(head, kv, "part_0001.h5");
+    } catch (const IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({{"Kernel", "2"}}).find("part_0001.h5: the snapshot has no parameter 'rho0'"), std::string::npos);
+  EXPECT_NE(message({{"rho0", "1000"}}).find("no parameter 'Kernel'"), std::string::npos);
+  EXPECT_NE(message({{"rho0", "1000"}, {"Kernel", "3"}}).find("unknown Kernel 3"), std::string::npos);
+  EXPECT_NE(message({{"rho0", "water"}, {"Kernel", "2"}}).find("rho0 = 'water' is not a number"), std::string::npos);
+  EXPECT_NE(message({{"rho0", "-5"}, {"Kernel", "2"}}).find("rho0 = -5 is not positive"), std::string::npos);
+  head.h = 0;
+  EXPECT_NE(message(solver).find("h or dp is not positive"), std::string::npos);
 }
 
 TEST(PostFlowBoxes, FileFormsAndErrors) {

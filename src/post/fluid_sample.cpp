@@ -1,29 +1,10 @@
 #include "post/fluid_sample.hpp"
 
-#include <cmath>
-
 #include "io/io_error.hpp"
 #include "io/run_directory.hpp"
+#include "post/snapshot_series.hpp"
 
 namespace damsph {
-
-namespace {
-const std::string& parameter(const KeyValues& parameters, const std::string& key,
-                             const std::string& file) {
-  for (const auto& [k, v] : parameters)
-    if (k == key) return v;
-  throw IoError(file + ": the snapshot has no parameter '" + key +
-                "' (written by another version of damsph?); it cannot be post-processed");
-}
-
-double number(const std::string& text, const std::string& key, const std::string& file) {
-  try {
-    return std::stod(text);  // "2 (Wendland C2)" reads as 2
-  } catch (const std::exception&) {
-    throw IoError(file + ": the snapshot's parameter " + key + " = '" + text + "' is not a number");
-  }
-}
-}  // namespace
 
 FluidSample fluid_sample(const SnapshotData& snapshot, const KeyValues& parameters,
                          const std::string& file) {
@@ -33,16 +14,10 @@ FluidSample fluid_sample(const SnapshotData& snapshot, const KeyValues& paramete
   s.time = head.time;
   s.dp = head.dp;
   s.h = head.h;
-  const double kernel = number(parameter(parameters, "Kernel", file), "Kernel", file);
-  if (kernel != 1 && kernel != 2)
-    throw IoError(file + ": unknown Kernel " + std::to_string(kernel) + " (1 cubic spline, 2 Wendland)");
-  s.kernel = kernel == 1 ? KernelType::CubicSpline : KernelType::WendlandC2;
-  const double rho0 = number(parameter(parameters, "rho0", file), "rho0", file);
-  s.mass = rho0 * std::pow(head.dp, head.dimension);
-  for (const auto& [k, v] : parameters)
-    if (k == "Symmetry") s.mirror_y0 = head.dimension == 3 && number(v, k, file) == 1;
-  if (!(s.h > 0) || !(s.mass > 0))
-    throw IoError(file + ": the snapshot's h or dp is not positive; it cannot be post-processed");
+  const RunConstants run = run_constants(head, parameters, file);
+  s.kernel = run.kernel == 1 ? KernelType::CubicSpline : KernelType::WendlandC2;
+  s.mass = run.particle_mass();
+  s.mirror_y0 = run.mirror_y0;
   for (std::size_t i = 0; i < snapshot.size(); ++i) {
     if (snapshot.kind[i] != ParticleKind::Fluid) continue;
     s.position.push_back(snapshot.position[i]);

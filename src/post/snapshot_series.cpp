@@ -40,23 +40,46 @@ double RunConstants::particle_mass() const {
   return rho0 * (dimension == 2 ? dp * dp : dp * dp * dp);
 }
 
-RunConstants read_run_constants(const std::string& snapshot_path) {
-  const SnapshotInfo info = read_snapshot_info(snapshot_path);
-  RunConstants c;
-  c.dimension = info.header.dimension;
-  c.dp = info.header.dp;
-  c.h = info.header.h;
-  if (!(c.dp > 0) || !(c.h > 0))
-    throw IoError(fmt::format("{}: the header's dp and h must be positive", snapshot_path));
-  const SnapshotParameters p = read_snapshot_parameters(snapshot_path);
-  for (const auto& [key, value] : p.used) {
-    if (key == "rho0") c.rho0 = std::strtod(value.c_str(), nullptr);
-    if (key == "Kernel") c.kernel = std::atoi(value.c_str());  // "1 (cubic spline)"
-    if (key == "Symmetry") c.mirror_y0 = c.dimension == 3 && std::atoi(value.c_str()) == 1;
+namespace {
+const std::string& parameter(const KeyValues& parameters, const std::string& key,
+                             const std::string& file) {
+  for (const auto& [k, v] : parameters)
+    if (k == key) return v;
+  throw IoError(file + ": the snapshot has no parameter '" + key +
+                "' (written by another version of damsph?); it cannot be post-processed");
+}
+
+double number(const std::string& text, const std::string& key, const std::string& file) {
+  try {
+    return std::stod(text);  // "2 (Wendland C2)" reads as 2
+  } catch (const std::exception&) {
+    throw IoError(file + ": the snapshot's parameter " + key + " = '" + text + "' is not a number");
   }
-  if (!(c.rho0 > 0) || (c.kernel != 1 && c.kernel != 2))
-    throw IoError(fmt::format("{}: /Parameters must give rho0 > 0 and Kernel 1 or 2", snapshot_path));
+}
+}  // namespace
+
+RunConstants run_constants(const SnapshotHeader& header, const KeyValues& parameters,
+                           const std::string& file) {
+  RunConstants c;
+  c.dimension = header.dimension;
+  c.dp = header.dp;
+  c.h = header.h;
+  if (!(c.dp > 0) || !(c.h > 0))
+    throw IoError(file + ": the snapshot's h or dp is not positive; it cannot be post-processed");
+  const double kernel = number(parameter(parameters, "Kernel", file), "Kernel", file);
+  if (kernel != 1 && kernel != 2)
+    throw IoError(fmt::format("{}: unknown Kernel {} (1 cubic spline, 2 Wendland)", file, kernel));
+  c.kernel = static_cast<int>(kernel);
+  c.rho0 = number(parameter(parameters, "rho0", file), "rho0", file);
+  if (!(c.rho0 > 0)) throw IoError(fmt::format("{}: the snapshot's rho0 = {} is not positive", file, c.rho0));
+  for (const auto& [k, v] : parameters)
+    if (k == "Symmetry") c.mirror_y0 = c.dimension == 3 && number(v, k, file) == 1;
   return c;
+}
+
+RunConstants read_run_constants(const std::string& snapshot_path) {
+  return run_constants(read_snapshot_info(snapshot_path).header,
+                       read_snapshot_parameters(snapshot_path).used, snapshot_path);
 }
 
 }  // namespace damsph

@@ -36,7 +36,14 @@ struct RunConstants {
   double particle_mass() const;
 };
 
-/// Read from a snapshot's header and /Parameters (rho0, Kernel, Symmetry).
+/// From a snapshot's header and its /Parameters: rho0 and Kernel (an
+/// IoError naming `file` if either is missing or invalid, or if dp or h is
+/// not positive) and Symmetry (absent in older runs: 0). The one reader of
+/// these for every post-processing tool.
+RunConstants run_constants(const SnapshotHeader& header, const KeyValues& parameters,
+                           const std::string& file);
+
+/// run_constants of the snapshot at snapshot_path.
 RunConstants read_run_constants(const std::string& snapshot_path);
 
 }  // namespace damsph
