@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "post/mirror_images.hpp"
+
 namespace damsph {
 
 double ColumnValue::speed() const { return std::hypot(velocity_x, velocity_y); }
@@ -19,22 +21,21 @@ ColumnSampler::ColumnSampler(const SnapshotData& snapshot, const RunConstants& r
   const double support = 2 * h2;
   support2_ = support * support;
 
+  // A symmetric half run counts its mirror image too: maps near and across
+  // the plane y = 0 are the full run's.
+  const SnapshotData full = run.mirror_y0 ? with_mirror_images(snapshot) : SnapshotData{};
+  const SnapshotData& particles = run.mirror_y0 ? full : snapshot;
   // The fluid particles that count, projected on the plane.
   std::vector<Vec<2>> xy;
   std::vector<std::size_t> source;
-  // A symmetric half run counts its mirror image too (source index i + n
-  // for the image of i): maps near and across the plane y = 0 are the full
-  // run's.
-  const std::size_t n = snapshot.size();
-  for (std::size_t k = 0; k < (run.mirror_y0 ? 2 * n : n); ++k) {
-    const std::size_t i = k < n ? k : k - n;
-    if (snapshot.kind[i] != ParticleKind::Fluid) continue;
-    const double z = snapshot.position[i][2];
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.kind[i] != ParticleKind::Fluid) continue;
+    const double z = particles.position[i][2];
     if (z < options.z_min || z > options.z_max) continue;
-    const double x = snapshot.position[i][0], y = k < n ? snapshot.position[i][1] : -snapshot.position[i][1];
+    const double x = particles.position[i][0], y = particles.position[i][1];
     if (x < options.x_min || x > options.x_max || y < options.y_min || y > options.y_max) continue;
     xy.push_back(Vec<2>{{x, y}});
-    source.push_back(k);
+    source.push_back(i);
   }
   if (xy.empty()) return;
 
@@ -53,11 +54,11 @@ ColumnSampler::ColumnSampler(const SnapshotData& snapshot, const RunConstants& r
   uy_.resize(xy.size());
   const double mass = run.particle_mass();
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::size_t s = source[order[k]], i = s < n ? s : s - n;
+    const std::size_t i = source[order[k]];
     xy_[k] = xy[order[k]];
-    volume_[k] = mass / snapshot.density[i];
-    ux_[k] = snapshot.velocity[i][0];
-    uy_[k] = s < n ? snapshot.velocity[i][1] : -snapshot.velocity[i][1];
+    volume_[k] = mass / particles.density[i];
+    ux_[k] = particles.velocity[i][0];
+    uy_[k] = particles.velocity[i][1];
   }
 }
 

@@ -1,21 +1,8 @@
 #include "post/fluid_probe.hpp"
 
-namespace damsph {
+#include "post/mirror_images.hpp"
 
-namespace {
-/// The sample followed by the mirror images across y = 0 of its particles.
-FluidSample with_mirror_images(const FluidSample& s) {
-  FluidSample m = s;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    m.position.push_back({s.position[i][0], -s.position[i][1], s.position[i][2]});
-    m.velocity.push_back({s.velocity[i][0], -s.velocity[i][1], s.velocity[i][2]});
-    m.density.push_back(s.density[i]);
-    m.pressure.push_back(s.pressure[i]);
-    m.id.push_back(s.id[i]);
-  }
-  return m;
-}
-}  // namespace
+namespace damsph {
 
 FluidProbe::FluidProbe(const FluidSample& given)
     : mirrored_(given.mirror_y0 && given.dimension == 3 ? with_mirror_images(given) : FluidSample{}),

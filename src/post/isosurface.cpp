@@ -9,6 +9,7 @@
 
 #include "neighbors/cell_grid.hpp"
 #include "physics/kernels.hpp"
+#include "post/mirror_images.hpp"
 
 namespace damsph {
 
@@ -22,15 +23,14 @@ NodeField3 colour_function(const SnapshotData& snapshot, const RunConstants& run
 
   // A symmetric half run is meshed as the full run: its mirror image
   // across y = 0 counts too, so the surface closes across the plane.
+  const SnapshotData full = run.mirror_y0 ? with_mirror_images(snapshot) : SnapshotData{};
+  const SnapshotData& particles = run.mirror_y0 ? full : snapshot;
   std::vector<Vec<3>> x;
   std::vector<double> rho;
-  for (const double mirror : {1.0, -1.0}) {
-    if (mirror < 0 && !run.mirror_y0) break;
-    for (std::size_t i = 0; i < snapshot.size(); ++i) {
-      if (snapshot.kind[i] != ParticleKind::Fluid) continue;
-      x.push_back(Vec<3>{{snapshot.position[i][0], mirror * snapshot.position[i][1], snapshot.position[i][2]}});
-      rho.push_back(snapshot.density[i]);
-    }
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.kind[i] != ParticleKind::Fluid) continue;
+    x.push_back(Vec<3>{{particles.position[i][0], particles.position[i][1], particles.position[i][2]}});
+    rho.push_back(particles.density[i]);
   }
   NodeField3 f;
   f.spacing = spacing;
