@@ -44,17 +44,14 @@ struct BenchRun {
   double gpu_bytes = 0;  // device memory the backend took (after its first step)
 };
 
-/// The case's particles are built afresh and freed once the solver has its
-/// own, as `damsph run` does, so that the peak RSS is the solver's.
+/// The case's particles are freed once the solver has its own, as `damsph
+/// run` does, so that the peak RSS is the solver's.
 template <int D>
-BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, const CaseSpec& spec) {
+BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, InitialParticles initial) {
   const bool gpu = o.backend == "cuda";
   const double used_before = gpu ? gpu_bytes_used() : 0;
-  ParticleArrays<D> particles;
-  {
-    const InitialParticles initial = build_particles(spec);
-    particles = make_particle_arrays<D>(initial, settings);
-  }
+  ParticleArrays<D> particles = make_particle_arrays<D>(initial, settings);
+  initial = InitialParticles{};
   Simulation<D> sim(settings, std::move(particles), SolverCounters{}, o.backend);
   sim.step();  // warm-up: first touch of memory, thread start, cub's temporary storage
   BenchRun r;
@@ -105,19 +102,18 @@ int bench_job(const BenchOptions& o) {
       CaseSpec spec = o.case_file.empty()
                           ? read_case_text(benchmark_case_xml(o.scheme), "bench-dambreak3d.xml", dp)
                           : read_case(o.case_file, dp);
-      std::size_t particle_count = 0;
-      SolverSettings settings;
-      {
-        const InitialParticles initial = build_particles(spec);
-        settings = resolve_settings(spec, initial);
-        particle_count = initial.size();
-      }
+      InitialParticles initial = build_particles(spec);
+      SolverSettings settings = resolve_settings(spec, initial);
+      const std::size_t particle_count = initial.size();
       settings.cell_reach = o.cells == "h" ? 2 : (o.cells == "2h" ? 1 : 0);
       settings.pair_precision = o.precision == "double" ? 1 : 2;
       std::vector<BenchRun> runs;
-      for (int k = 0; k < o.repeat; ++k)
-        runs.push_back(settings.dimension == 2 ? run_once<2>(o, settings, spec)
-                                               : run_once<3>(o, settings, spec));
+      for (int k = 0; k < o.repeat; ++k) {
+        // The first run takes the particles built above, each later one its own.
+        InitialParticles particles = k == 0 ? std::move(initial) : build_particles(spec);
+        runs.push_back(settings.dimension == 2 ? run_once<2>(o, settings, std::move(particles))
+                                               : run_once<3>(o, settings, std::move(particles)));
+      }
       std::sort(runs.begin(), runs.end(),
                 [](const BenchRun& a, const BenchRun& b) { return a.wall < b.wall; });
       const BenchRun& r = runs[runs.size() / 2];

@@ -55,6 +55,8 @@ template <int D>
 class CudaBackend final : public Backend<D> {
  public:
   explicit CudaBackend(ParticleArrays<D> particles) : host_(std::move(particles)) {
+    // The host copy holds the device's rates, which are double.
+    host_.template use_derived<Real>();
     host_.resize(host_.size());
     DAMSPH_CUDA_CHECK(cudaMalloc(reinterpret_cast<void**>(&summary_), sizeof(cuda::DeviceSummary)));
     DAMSPH_CUDA_CHECK(cudaMalloc(reinterpret_cast<void**>(&flagged_), sizeof(unsigned int)));
@@ -178,7 +180,7 @@ void CudaBackend<D>::sync_to_host() {
   mk_.download(h.mk.data(), n_);
   kind_.download(h.kind.data(), n_);
   // The host keeps the device's rates in double (the device's own precision).
-  DerivedFields<D, Real>& d = h.template use_derived<Real>();
+  DerivedFields<D, Real>& d = h.template derived<Real>();
   acceleration_.download(d.acceleration.data(), n_);
   density_rate_.download(d.density_rate.data(), n_);
   // Verlet keeps no r^n on the device, nor then the host (between steps r^n
