@@ -51,11 +51,25 @@ ParticleArrays<D> jittered_block(std::size_t per_axis, unsigned seed, Real dp) {
   return p;
 }
 
-/// Restores the fast loop's use of the fused rows when a test ends (also
-/// when an assertion leaves it early).
+/// Restores the fast loop's use of the fused rows and its row filters when a
+/// test ends (also when an assertion leaves it early).
 struct FusedRowsRestorer {
-  ~FusedRowsRestorer() { fast_rates_detail::set_fused_rows_enabled(true); }
+  ~FusedRowsRestorer() {
+    fast_rates_detail::set_fused_rows_enabled(true);
+    fast_rates_detail::set_row_simd(fast_rates_detail::best_row_simd());
+  }
 };
+
+/// The row filters' instruction sets this CPU can run (scalar always), so
+/// that each is checked on a machine that has it (an AVX-512 machine runs
+/// the AVX2 ones too).
+std::vector<fast_rates_detail::RowSimd> supported_row_simd() {
+  using fast_rates_detail::RowSimd;
+  std::vector<RowSimd> out;
+  for (RowSimd s : {RowSimd::Scalar, RowSimd::Avx2, RowSimd::Avx512})
+    if (fast_rates_detail::row_simd_supported(s)) out.push_back(s);
+  return out;
+}
 
 template <int D>
 void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
@@ -83,12 +97,15 @@ void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
   }
   // Cells of 2h and of h (the solver's usual choice): the rows differ, the
   // pairs and their order are the same for both loops.
-  // Fast with the AVX-512 filter-and-fill (where the CPU has it) and with the
-  // neighbour list and fill_block, then ordered.
+  // Fast with each row filter the CPU has, with the filter-and-fill and with
+  // the neighbour list and fill_block, then ordered.
   for (int reach : {1, 2})
+  for (const fast_rates_detail::RowSimd simd : supported_row_simd())
   for (int variant = 0; variant < 3; ++variant) {
     const CpuForceLoop loop = variant < 2 ? CpuForceLoop::Fast : CpuForceLoop::Ordered;
     fast_rates_detail::set_fused_rows_enabled(variant == 0);
+    fast_rates_detail::set_row_simd(simd);
+    SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
     SCOPED_TRACE(variant == 0 ? "fast, fused rows" : (variant == 1 ? "fast, list and fill" : "ordered"));
     SCOPED_TRACE(reach == 1 ? "cells of 2h" : "cells of h");
     const auto shape = make_grid_shape<D>(lo, hi, 2 * params.h, reach);
@@ -121,14 +138,18 @@ TEST(FastLoop, EqualsReference2DCubicLaminar) { expect_same_rates<2>(1, 2, 0, fa
 TEST(FastLoop, EqualsReference3DCubicFourtakas) { expect_same_rates<3>(1, 1, 2, false); }
 TEST(FastLoop, EqualsReference3DWendlandFourtakasFullMirror) { expect_same_rates<3>(2, 1, 3, true); }
 
-/// The AVX-512 row filter (where the CPU has it) against the scalar one on
-/// random rows: the same neighbour list, element for element, for every row
-/// length (tails of 0 to 7), with and without the fluid-only test and the
-/// mirror. On a CPU without AVX-512 the scalar filter is the only one: skipped.
+/// Each vector row filter the CPU has (AVX2, AVX-512) against the scalar one
+/// on random rows: the same neighbour list, element for element, for every
+/// row length (tails of 0 to 7), with and without the fluid-only test and
+/// the mirror. On a CPU with neither the scalar filter is the only one: skipped.
 template <int D>
 void expect_same_row_lists() {
-  const fast_rates_detail::RowFilter<D> vector_filter = fast_rates_detail::avx512_row_filter<D>();
-  if (!vector_filter) GTEST_SKIP() << "no AVX-512 on this CPU: the scalar row filter runs";
+  bool any = false;
+  for (const fast_rates_detail::RowSimd simd : supported_row_simd()) {
+  const fast_rates_detail::RowFilter<D> vector_filter = fast_rates_detail::row_filter<D>(simd);
+  if (!vector_filter) continue;
+  any = true;
+  SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
   std::mt19937 rng(11);
   std::uniform_real_distribution<Real> u(-1, 1);
   const std::size_t n = 300;
@@ -167,10 +188,119 @@ void expect_same_row_lists() {
           kept += ma - m0;
         }
   EXPECT_GT(kept, 1000u);  // not vacuous: rows do hold neighbours
+  }
+  if (!any) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: the scalar row filter runs";
 }
 
 TEST(FastLoop, VectorRowFilterEqualsScalar2D) { expect_same_row_lists<2>(); }
 TEST(FastLoop, VectorRowFilterEqualsScalar3D) { expect_same_row_lists<3>(); }
+
+/// Each filter-and-fill the CPU has (AVX2, AVX-512) against the scalar
+/// filter_row + fill_block on random rows: the same block, field for field
+/// and bit for bit, for every row length (tails of 0 to 7) and start, with
+/// and without the mirror, appended after earlier pairs. The candidates'
+/// fields are random, so a lane taken from the wrong candidate shows.
+template <int D>
+void expect_same_row_blocks() {
+  using Block = fast_rates_detail::NeighbourBlock<D, float>;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  const std::uint32_t n = 200;  // a row of up to n candidates fits a block (kChunk 256)
+  std::vector<Real> coordinate[D];
+  for (auto& c : coordinate) c.resize(n);
+  std::vector<Vec<D>> position(n), velocity(n);
+  std::vector<Real> density(n);
+  std::vector<float> pressure_term(n), sound(n);
+  std::vector<std::uint8_t> fluid(n + 8);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    for (int a = 0; a < D; ++a) {
+      coordinate[a][k] = position[k][a] = 0.05 * u(rng);
+      velocity[k][a] = u(rng);
+    }
+    density[k] = 1000 * (1 + 0.01 * u(rng));
+    pressure_term[k] = static_cast<float>(0.4 * (1 + u(rng)));
+    sound[k] = static_cast<float>(20 * (1 + 0.01 * u(rng)));
+    fluid[k] = u(rng) > -0.4 ? 1 : 0;
+  }
+  fast_rates_detail::RowSources<D> src{};
+  const Real* coords[D];
+  for (int a = 0; a < D; ++a) coords[a] = src.coordinate[a] = coordinate[a].data();
+  src.velocity = velocity.data();
+  src.density = density.data();
+  src.pressure_term = pressure_term.data();
+  src.sound = sound.data();
+  src.fluid = fluid.data();
+  Vec<D> x;
+  for (int a = 0; a < D; ++a) x[a] = 0.01 * (a + 1);
+  PairSide<D> side{};
+  for (int a = 0; a < D; ++a) side.velocity[a] = 0.3 * (a + 1);
+  side.density = 1003.5;
+  side.sound_speed = 20.1;
+  side.pressure_term = 0.45;
+  const Real support2 = 0.035 * 0.035;
+  bool any = false;
+  std::size_t kept = 0;
+  for (const fast_rates_detail::RowSimd simd : supported_row_simd()) {
+    const fast_rates_detail::RowToBlock<D> to_block = fast_rates_detail::row_to_block<D>(simd);
+    if (!to_block) continue;
+    any = true;
+    SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
+    static Block expected, got;  // static: 14 KB each, off the stack
+    for (const bool mirrored : {false, true})
+      for (std::uint32_t b = 0; b < 9; ++b)
+        for (std::uint32_t e = b; e < n; e += 13) {
+          std::vector<std::uint32_t> list(n + 8);
+          std::vector<Real> r2(n);
+          const std::uint32_t m = fast_rates_detail::filter_row<D, false>(
+              x, coords, fluid.data(), mirrored, support2, b, e, r2.data(), list.data(), 0);
+          // 5 earlier pairs (the same in both blocks), then the row's.
+          const std::uint32_t m0 = 5;
+          fast_rates_detail::fill_block<D, float>(x, side, list.data(), m, mirrored, position.data(),
+                                                  velocity.data(), density.data(), pressure_term.data(),
+                                                  sound.data(), fluid.data(), expected);
+          std::memcpy(&got, &expected, sizeof got);
+          // expected: the row's pairs after m0 copies of the first ones
+          // (fill_block writes from 0; shift it by m0).
+          Block shifted = expected;
+          const auto shift = [&](float* to, const float* from) {
+            for (std::uint32_t k = 0; k < m; ++k) to[m0 + k] = from[k];
+          };
+          for (int c = 0; c < D; ++c) {
+            shift(shifted.rab[c], expected.rab[c]);
+            shift(shifted.vab[c], expected.vab[c]);
+          }
+          shift(shifted.rho_b, expected.rho_b);
+          shift(shifted.rho_diff, expected.rho_diff);
+          shift(shifted.rho_sum, expected.rho_sum);
+          shift(shifted.pressure_sum, expected.pressure_sum);
+          shift(shifted.sound_sum, expected.sound_sum);
+          shift(shifted.fluid, expected.fluid);
+          const std::uint32_t mg = to_block(x, side, src, mirrored, support2, b, e, got, m0);
+          ASSERT_EQ(mg, m0 + m) << "b " << b << " e " << e;
+          const auto same = [&](const float* want, const float* have, const char* field) {
+            for (std::uint32_t k = 0; k < m0 + m; ++k)
+              ASSERT_EQ(std::memcmp(want + k, have + k, sizeof(float)), 0)
+                  << field << " pair " << k << " (b " << b << ", e " << e << "): " << want[k] << " vs " << have[k];
+          };
+          for (int c = 0; c < D; ++c) {
+            same(shifted.rab[c], got.rab[c], "rab");
+            same(shifted.vab[c], got.vab[c], "vab");
+          }
+          same(shifted.rho_b, got.rho_b, "rho_b");
+          same(shifted.rho_diff, got.rho_diff, "rho_diff");
+          same(shifted.rho_sum, got.rho_sum, "rho_sum");
+          same(shifted.pressure_sum, got.pressure_sum, "pressure_sum");
+          same(shifted.sound_sum, got.sound_sum, "sound_sum");
+          same(shifted.fluid, got.fluid, "fluid");
+          kept += m;
+        }
+  }
+  if (!any) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: filter, list and fill_block run";
+  EXPECT_GT(kept, 1000u);  // not vacuous: rows do hold neighbours
+}
+
+TEST(FastLoop, VectorRowBlockEqualsListAndFill2D) { expect_same_row_blocks<2>(); }
+TEST(FastLoop, VectorRowBlockEqualsListAndFill3D) { expect_same_row_blocks<3>(); }
 
 /// 700 fluid particles packed into one cell of h: every particle has 699
 /// neighbours in one row of cells, more than a neighbour block holds, so the
@@ -201,10 +331,13 @@ TEST(FastLoop, DenseClusterEqualsReference) {
   }
   const auto shape = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
   for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed})
+    for (const fast_rates_detail::RowSimd simd : supported_row_simd())
     for (bool fused : {true, false}) {
+      SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
       SCOPED_TRACE(fused ? "fused rows" : "list and fill");
       params.pair_precision = precision;
       fast_rates_detail::set_fused_rows_enabled(fused);
+      fast_rates_detail::set_row_simd(simd);
       CpuBackend<3> fast(initial), reference(initial);
       reference.set_force_loop(CpuForceLoop::Reference);
       fast.sort(shape);

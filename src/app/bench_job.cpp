@@ -94,8 +94,9 @@ int bench_job(const BenchOptions& o) {
                  window, o.scheme);
     else
       fmt::print("damsph bench: {}, {}\n", o.case_file, window);
-    fmt::print("{}; CPU pair loop for {}; median of {} run(s)\n", configure_threads(o.threads),
-               fluid_pairs_instruction_set(), o.repeat);
+    fmt::print("{}; CPU pair loop for {}, row filters {}; median of {} run(s)\n",
+               configure_threads(o.threads), fluid_pairs_instruction_set(),
+               fast_rates_detail::row_simd_name(fast_rates_detail::row_simd()), o.repeat);
     fmt::print("{:>9} {:>10} {:>7} {:>10} {:>10} {:>12} {:>16} {:>9} {:>12}\n", "dp (m)", "particles",
                "steps", "wall (s)", "ms/step", "ns/p-step", "particle-steps/s", "RSS (MB)", "GPU B/part.");
     for (double dp : o.dp) {

@@ -71,19 +71,35 @@ inline std::uint32_t filter_row(const Vec<D>& x, const Real* const* coordinate,
   return m;
 }
 
+/// The instruction sets the row filters are written for (rates_simd.cpp):
+/// Scalar is filter_row and fill_block (any x86-64, or another CPU).
+enum class RowSimd { Scalar, Avx2, Avx512 };
+
+/// "AVX-512", "AVX2" or "scalar".
+const char* row_simd_name(RowSimd s);
+/// Whether the running CPU (and this build) can run s (Scalar: always).
+bool row_simd_supported(RowSimd s);
+/// The best the running CPU supports; the fast loop's default.
+RowSimd best_row_simd();
+/// The row filters the fast loop uses (tests set each supported one in turn;
+/// an unsupported one is refused with std::invalid_argument).
+void set_row_simd(RowSimd s);
+RowSimd row_simd();
+
 /// A row filter with filter_row's contract (the same squared distances, so
-/// the same list), compiled for AVX-512 in rates_simd.cpp: the distance test
-/// of 8 candidates at once and the compaction by a compress-store.
+/// the same list), compiled for AVX2 or AVX-512 in rates_simd.cpp: the
+/// distance test of 4 or 8 candidates at once, then the indices kept written
+/// compacted. It may write up to 8 entries past the ones it keeps: list must
+/// have room for m + (e - b) + 8.
 template <int D>
 using RowFilter = std::uint32_t (*)(const Vec<D>& x, const Real* const* coordinate,
                                     const std::uint8_t* fluid, bool fluid_only, bool mirrored,
                                     Real support2, std::uint32_t b, std::uint32_t e,
                                     std::uint32_t* list, std::uint32_t m);
 
-/// The AVX-512 row filter if the running CPU has AVX-512 F and VL, else null
-/// (then filter_row runs).
+/// The row filter for s (null for Scalar: then filter_row runs).
 template <int D>
-RowFilter<D> avx512_row_filter();
+RowFilter<D> row_filter(RowSimd s);
 
 /// The fields of every particle that a fluid particle's pairs read: the
 /// positions as one array per axis (the filters' copy), the velocities as
@@ -97,29 +113,30 @@ struct RowSources {
   const float* pressure_term;  // the derived fields, in float (the fused rows' precision)
   const float* sound;
   const std::uint8_t* fluid;
+  std::uint32_t size;  // particles in each array (the filters may read whole vectors below it)
 };
 
 template <int D, class T>
 struct NeighbourBlock;
 
-/// Filter and fill in one pass (AVX-512, rates_simd.cpp): appends to blk,
-/// from position m on, the pairs of fluid particle a (at x) with the
+/// Filter and fill in one pass (AVX2 or AVX-512, rates_simd.cpp): appends
+/// to blk, from position m on, the pairs of fluid particle a (at x) with the
 /// candidates [b, e) within the support, in order: the same candidates as
 /// filter_row keeps and each field as fill_block forms it, so the same block.
-/// It stores whole vectors of 8: blk must have room for m + (e - b) + 8.
+/// It stores whole vectors: blk must have room for m + (e - b) + 8.
 template <int D>
 using RowToBlock = std::uint32_t (*)(const Vec<D>& x, const PairSide<D>& a,
                                      const RowSources<D>& src, bool mirrored, Real support2,
                                      std::uint32_t b, std::uint32_t e,
                                      NeighbourBlock<D, float>& blk, std::uint32_t m);
 
-/// The AVX-512 filter-and-fill for float pair terms if the running CPU has
-/// AVX-512 F and VL, else null (then filter, list and fill_block run).
+/// The filter-and-fill for float pair terms for s (null for Scalar: then
+/// filter, list and fill_block run).
 template <int D>
-RowToBlock<D> avx512_row_to_block();
+RowToBlock<D> row_to_block(RowSimd s);
 
-/// Tests: whether the fast loop may use avx512_row_to_block (default true),
-/// so that the list-and-fill path is checked on an AVX-512 machine too.
+/// Tests: whether the fast loop may use row_to_block (default true), so that
+/// the list-and-fill path is checked on a CPU with AVX2 or AVX-512 too.
 void set_fused_rows_enabled(bool enabled);
 bool fused_rows_enabled();
 
@@ -129,15 +146,16 @@ inline std::uint32_t gather_neighbours(const CellGridShape<D>& shape, const std:
                                        const Vec<D>& x, const Vec<D>& cell_point,
                                        const Real* const* coordinate, const std::uint8_t* fluid,
                                        const std::uint32_t* fluid_before, bool fluid_only, bool mirrored, Real support2,
+                                       RowFilter<D> vector_filter,
                                        std::vector<std::uint32_t>& list,
                                        std::vector<Real>& distance2) {
-  static const RowFilter<D> vector_filter = avx512_row_filter<D>();
   std::uint32_t m = 0;
   for_each_candidate_row<D>(shape, begin, cell_point, [&](std::uint32_t b, std::uint32_t e) {
     // A boundary particle sees fluid neighbours only: a row without fluid
     // adds nothing (most wall particles, away from the water).
     if (fluid_only && fluid_before[e] == fluid_before[b]) return;
-    if (list.size() < std::size_t(m) + (e - b)) list.resize(2 * (std::size_t(m) + (e - b)));
+    // + 8: the vector filters may write past the entries they keep.
+    if (list.size() < std::size_t(m) + (e - b) + 8) list.resize(2 * (std::size_t(m) + (e - b)) + 8);
     if (vector_filter) {
       m = vector_filter(x, coordinate, fluid, fluid_only, mirrored, support2, b, e, list.data(), m);
       return;
@@ -356,7 +374,9 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   using T = typename Kernel::Scalar;
   const PairConstants<D, T> c = pair_constants<T>(params);
   const std::int64_t n = static_cast<std::int64_t>(p.size());
-  static const RowToBlock<D> fused_rows = avx512_row_to_block<D>();
+  const RowSimd simd = row_simd();
+  const RowFilter<D> vector_filter = row_filter<D>(simd);
+  const RowToBlock<D> fused_rows = row_to_block<D>(simd);
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
   scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
@@ -398,6 +418,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
     sources.sound = sound;
   }
   sources.fluid = fluid;
+  sources.size = static_cast<std::uint32_t>(p.size());
 
   // The vectorised pair loop needs the hydrostatic term's series to hold for
   // every pair (true unless c0 is tiny); otherwise the pairs run one by one.
@@ -497,11 +518,12 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
       }
       if (!done) {
         run(gather_neighbours<D>(grid.shape, begin, ri, ri, coordinate, fluid, fluid_before,
-                                 !i_fluid, false, support2, list, distance2),
+                                 !i_fluid, false, support2, vector_filter, list, distance2),
             false);
         if (mirror_pass)
           run(gather_neighbours<D>(grid.shape, begin, ri, mirror_point, coordinate, fluid,
-                                   fluid_before, !i_fluid, true, support2, list, distance2),
+                                   fluid_before, !i_fluid, true, support2, vector_filter, list,
+                                   distance2),
               true);
       }
       if (i_fluid) {
