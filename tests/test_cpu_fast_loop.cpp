@@ -155,10 +155,11 @@ void expect_same_row_lists() {
   const std::size_t n = 300;
   std::vector<Real> coordinate[D];
   for (auto& c : coordinate) c.resize(n);
-  std::vector<std::uint8_t> fluid(n + 8);
+  // Exactly n kinds (no padding): the filters must read none past the array.
+  std::vector<ParticleKind> kind(n);
   for (std::size_t k = 0; k < n; ++k) {
     for (int a = 0; a < D; ++a) coordinate[a][k] = 0.05 * u(rng);
-    fluid[k] = u(rng) > -0.4 ? 1 : 0;
+    kind[k] = u(rng) > -0.4 ? ParticleKind::Fluid : (u(rng) > 0 ? ParticleKind::FixedBound : ParticleKind::MovingBound);
   }
   coordinate[0][17] = 0.01;  // a candidate at the particle's own place: r2 = 0, never kept
   for (int a = 1; a < D; ++a) coordinate[a][17] = 0.0;
@@ -172,17 +173,20 @@ void expect_same_row_lists() {
   for (const bool fluid_only : {false, true})
     for (const bool mirrored : {false, true})
       for (std::uint32_t b = 0; b < 9; ++b)
-        for (std::uint32_t e = b; e < n; e += 13) {
+        // Row ends every 13 (all tails mod 8), and the array's end (the
+        // vector filters must read nothing past it).
+        for (std::uint32_t e = b; e <= n; e = (e == n ? n + 1 : std::min<std::uint32_t>(e + 13, n))) {
           std::vector<std::uint32_t> a_list(n + 8, 0xffffffffu), b_list(n + 8, 0xffffffffu);
           std::vector<Real> r2(n);
           const std::uint32_t m0 = 3;  // appended after earlier rows' entries
           const std::uint32_t ma =
-              fluid_only ? fast_rates_detail::filter_row<D, true>(x, coords, fluid.data(), mirrored, support2, b, e,
+              fluid_only ? fast_rates_detail::filter_row<D, true>(x, coords, kind.data(), mirrored, support2, b, e,
                                                                   r2.data(), a_list.data(), m0)
-                         : fast_rates_detail::filter_row<D, false>(x, coords, fluid.data(), mirrored, support2, b,
+                         : fast_rates_detail::filter_row<D, false>(x, coords, kind.data(), mirrored, support2, b,
                                                                    e, r2.data(), a_list.data(), m0);
           const std::uint32_t mb =
-              vector_filter(x, coords, fluid.data(), fluid_only, mirrored, support2, b, e, b_list.data(), m0);
+              vector_filter(x, coords, kind.data(), std::uint32_t(n), fluid_only, mirrored, support2, b, e,
+                            b_list.data(), m0);
           ASSERT_EQ(ma, mb) << "b " << b << " e " << e;
           for (std::uint32_t k = m0; k < ma; ++k) ASSERT_EQ(a_list[k], b_list[k]) << "k " << k;
           kept += ma - m0;
@@ -211,7 +215,7 @@ void expect_same_row_blocks() {
   std::vector<Vec<D>> position(n), velocity(n);
   std::vector<Real> density(n);
   std::vector<float> pressure_term(n), sound(n);
-  std::vector<std::uint8_t> fluid(n + 8);
+  std::vector<ParticleKind> kind(n);  // exactly n: nothing may be read past it
   for (std::uint32_t k = 0; k < n; ++k) {
     for (int a = 0; a < D; ++a) {
       coordinate[a][k] = position[k][a] = 0.05 * u(rng);
@@ -220,7 +224,7 @@ void expect_same_row_blocks() {
     density[k] = 1000 * (1 + 0.01 * u(rng));
     pressure_term[k] = static_cast<float>(0.4 * (1 + u(rng)));
     sound[k] = static_cast<float>(20 * (1 + 0.01 * u(rng)));
-    fluid[k] = u(rng) > -0.4 ? 1 : 0;
+    kind[k] = u(rng) > -0.4 ? ParticleKind::Fluid : ParticleKind::FixedBound;
   }
   fast_rates_detail::RowSources<D> src{};
   const Real* coords[D];
@@ -229,7 +233,8 @@ void expect_same_row_blocks() {
   src.density = density.data();
   src.pressure_term = pressure_term.data();
   src.sound = sound.data();
-  src.fluid = fluid.data();
+  src.kind = kind.data();
+  src.size = n;
   Vec<D> x;
   for (int a = 0; a < D; ++a) x[a] = 0.01 * (a + 1);
   PairSide<D> side{};
@@ -248,16 +253,18 @@ void expect_same_row_blocks() {
     static Block expected, got;  // static: 14 KB each, off the stack
     for (const bool mirrored : {false, true})
       for (std::uint32_t b = 0; b < 9; ++b)
-        for (std::uint32_t e = b; e < n; e += 13) {
+        // Row ends every 13 (all tails mod 8), and the array's end (the
+        // vector filters must read nothing past it).
+        for (std::uint32_t e = b; e <= n; e = (e == n ? n + 1 : std::min<std::uint32_t>(e + 13, n))) {
           std::vector<std::uint32_t> list(n + 8);
           std::vector<Real> r2(n);
           const std::uint32_t m = fast_rates_detail::filter_row<D, false>(
-              x, coords, fluid.data(), mirrored, support2, b, e, r2.data(), list.data(), 0);
+              x, coords, kind.data(), mirrored, support2, b, e, r2.data(), list.data(), 0);
           // 5 earlier pairs (the same in both blocks), then the row's.
           const std::uint32_t m0 = 5;
           fast_rates_detail::fill_block<D, float>(x, side, list.data(), m, mirrored, position.data(),
                                                   velocity.data(), density.data(), pressure_term.data(),
-                                                  sound.data(), fluid.data(), expected);
+                                                  sound.data(), kind.data(), expected);
           std::memcpy(&got, &expected, sizeof got);
           // expected: the row's pairs after m0 copies of the first ones
           // (fill_block writes from 0; shift it by m0).

@@ -65,13 +65,11 @@ void check(StepAlgorithm algorithm) {
   backend.compute_rates(params);
   if (algorithm == StepAlgorithm::Verlet) {
     backend.verlet_step(dt, true, 1000, false);
-    EXPECT_TRUE(backend.host_particles().position_old.empty()) << "Verlet keeps no r^n";
   } else {
     backend.symplectic_predictor(dt, 1000);
     backend.sort(shape);
     backend.compute_rates(params);
     backend.symplectic_corrector(dt, 1000, false);
-    EXPECT_EQ(backend.host_particles().position_old.size(), backend.size());
   }
   std::vector<std::uint32_t> index;
   std::vector<ExclusionReason> reason;

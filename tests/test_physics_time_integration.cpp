@@ -32,9 +32,9 @@ void symplectic_step(double dt, Vec<D>& r, Vec<D>& v, double& rho, Force force,
   double rho_half;
   damsph::symplectic_predictor(dt, r, v, rho, force(r), -drho_per_rho * rho, r_half, v_half,
                                rho_half);
-  Vec<D> r_new, v_new;
+  Vec<D> r_new = r_half, v_new;  // the corrector moves r from r^{n+1/2}
   double rho_new;
-  damsph::symplectic_corrector(dt, r, v, rho, rho_half, force(r_half), -drho_per_rho * rho_half,
+  damsph::symplectic_corrector(dt, v, rho, rho_half, force(r_half), -drho_per_rho * rho_half,
                                r_new, v_new, rho_new);
   r = r_new;
   v = v_new;
@@ -153,9 +153,9 @@ TEST(PhysicsTimeIntegration, BoundaryDensityUpdateMatchesTheCorrector) {
   // Same law for boundary particles: identical arithmetic, identical result.
   const Vec2 r0{{0.1, 0.2}}, v0{{0.0, 0.0}};
   for (double drho : {-35.0, 0.0, 12.5}) {
-    Vec2 r, v;
+    Vec2 r = r0, v;
     double rho = 0;
-    damsph::symplectic_corrector(1e-4, r0, v0, 1001.0, 1000.5, Vec2::zero(), drho, r, v, rho);
+    damsph::symplectic_corrector(1e-4, v0, 1001.0, 1000.5, Vec2::zero(), drho, r, v, rho);
     EXPECT_EQ(damsph::symplectic_density(1e-4, 1001.0, 1000.5, drho), rho) << drho;
   }
 }

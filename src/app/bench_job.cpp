@@ -50,8 +50,8 @@ template <int D>
 BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, InitialParticles initial) {
   const bool gpu = o.backend == "cuda";
   const double used_before = gpu ? gpu_bytes_used() : 0;
-  ParticleArrays<D> particles = make_particle_arrays<D>(initial, settings);
-  initial = InitialParticles{};
+  // The case's particles are freed field by field as the solver's are made.
+  ParticleArrays<D> particles = make_particle_arrays<D>(std::move(initial), settings);
   Simulation<D> sim(settings, std::move(particles), SolverCounters{}, o.backend);
   sim.step();  // warm-up: first touch of memory, thread start, cub's temporary storage
   BenchRun r;

@@ -198,8 +198,8 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
     truncate_csv_after_step(dir.excluded(), counters.step);
     log.line(fmt::format("resumed from the checkpoint at t = {:.6f} s, step {}", counters.time, counters.step));
   } else {
-    ParticleArrays<D> particles = make_particle_arrays<D>(initial, settings);
-    initial = InitialParticles{};  // the solver has its own copy: the case's is freed
+    // The case's particles are freed field by field as the solver's are made.
+    ParticleArrays<D> particles = make_particle_arrays<D>(std::move(initial), settings);
     sim = std::make_unique<Simulation<D>>(settings, std::move(particles), SolverCounters{}, o.backend);
   }
   const double t0 = sim->counters().time;

@@ -126,8 +126,7 @@ CheckpointData make_checkpoint(Simulation<D>& sim, const std::map<std::string, s
   d.reals["last_dt"] = c.last_dt;
   d.real_arrays["position"] = flatten<D>(p.position);
   d.real_arrays["velocity"] = flatten<D>(p.velocity);
-  // r^n is set at the start of every step, so a checkpoint (taken between
-  // steps) needs none; the field is kept in the file for its readers.
+  // No scheme keeps r^n; the field is kept in the file (= r) for its readers.
   d.real_arrays["position_old"] = flatten<D>(p.position);
   d.real_arrays["velocity_old"] = flatten<D>(p.velocity_old);
   d.real_arrays["density"] = {p.size(), 1, p.density};

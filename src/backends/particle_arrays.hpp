@@ -80,10 +80,7 @@ struct ParticleArrays {
   std::vector<std::uint32_t> id;
   std::vector<std::uint16_t> mk;
   std::vector<ParticleKind> kind;
-  // r^n within a symplectic step (set by the predictor, read by the
-  // corrector; permuted by the sort between them). Empty until a symplectic
-  // step needs it: Verlet keeps none (24 B per particle in 3D).
-  std::vector<Vec<D>> position_old;
+  // No r^n: neither scheme keeps it (time_integration.hpp).
   MovingReferences moving;           // by id, not per particle
 
   // Derived: one of the two sets is in use (derived_in_float), the other empty.
@@ -93,8 +90,7 @@ struct ParticleArrays {
 
   std::size_t size() const { return position.size(); }
 
-  /// Resizes every per-particle field (position_old only if in use, the
-  /// derived set in use only).
+  /// Resizes every per-particle field (the derived set in use only).
   void resize(std::size_t n) {
     resize_state(n);
     if (derived_in_float)
@@ -141,7 +137,7 @@ struct ParticleArrays {
     return visit_derived([&](const auto& d) { return Real(d.density_rate[i]); });
   }
 
-  /// Resizes the carried fields only (position_old only if in use).
+  /// Resizes the carried fields only.
   void resize_state(std::size_t n) {
     position.resize(n);
     velocity.resize(n);
@@ -151,12 +147,11 @@ struct ParticleArrays {
     id.resize(n);
     mk.resize(n);
     kind.resize(n);
-    if (!position_old.empty()) position_old.resize(n);
   }
 
   /// Applies f(field_of_a, field_of_b) to every carried per-particle field
   /// of a and b (a and b may be the same object): permutations, compaction,
-  /// copies. position_old is one of them while it is in use (non-empty in a).
+  /// copies.
   template <class A, class B, class F>
   static void for_each_carried_field(A& a, B& b, F&& f) {
     f(a.position, b.position);
@@ -167,7 +162,6 @@ struct ParticleArrays {
     f(a.id, b.id);
     f(a.mk, b.mk);
     f(a.kind, b.kind);
-    if (!a.position_old.empty()) f(a.position_old, b.position_old);
   }
 
   /// Removes the particles at `index` (increasing, no repeats) from every

@@ -153,6 +153,7 @@ InitialParticles build_particles(const CaseSpec& spec, std::vector<CaseWarning>*
     }
     entries.push_back({key, owner, kind});
   }
+  lattice.release_nodes();  // the entries hold them now: not both at the particles' peak
   for (std::size_t m = 0; m < spec.motions.size(); ++m) {
     const int mk = spec.motions[m].mkbound + spec.mk_bound_first;
     if (!has_bound[mk]) {

@@ -62,6 +62,22 @@ CellGridShape<D> make_grid_shape(const Vec<D>& lo, const Vec<D>& hi, Real suppor
   return s;
 }
 
+/// s cut to the cells 0 ... hi_cell[a] along each axis a (hi_cell[a] the
+/// highest s.coordinate of any particle on that axis). The origin and the
+/// cell size stay s's, so every particle has the same cell coordinates;
+/// and since the linear index orders cells by (z, y, x) whatever the dims,
+/// the sorted order and each particle's candidate rows are the same as
+/// with s (the cut cells are empty). What changes is the memory: no offset
+/// is kept for the empty cells above the particles, where a domain leaves
+/// room for the water to rise (DualSPHysics' CaseDambreak doubles its
+/// height: half its cells are empty air).
+template <int D>
+CellGridShape<D> cut_to_occupied(const CellGridShape<D>& s, const int* hi_cell) {
+  CellGridShape<D> cut = s;
+  for (int a = 0; a < D; ++a) cut.dims[a] = std::max(1, std::min(s.dims[a], hi_cell[a] + 1));
+  return cut;
+}
+
 /// The sorted cell structure: particles of cell c are [begin[c], begin[c+1]).
 template <int D>
 struct CellGrid {
@@ -105,12 +121,13 @@ void sort_into_cells(const Vec<D>* position, std::size_t n, const CellGridShape<
   sort_into_cells(position, n, shape, grid, order.data(), cell_scratch.data());
 }
 
-/// Calls row(b, e) for every contiguous range [b, e) of sorted particles in
-/// the cells around x (its own cell included), in a fixed order: rows by
-/// increasing (z, y); a row is the cells x - reach ... x + reach of one (y, z).
+/// Calls row(first, last) for every row of cells around x (its own cell
+/// included): the cells [first, last) by linear index, contiguous since x is
+/// the fastest index, in a fixed order: rows by increasing (z, y); a row is
+/// the cells x - reach ... x + reach of one (y, z).
 template <int D, class Row>
-DAMSPH_HD inline void for_each_candidate_row(const CellGridShape<D>& s, const std::uint32_t* begin,
-                                             const Vec<D>& x, Row&& row) {
+DAMSPH_HD inline void for_each_candidate_cell_row(const CellGridShape<D>& s, const Vec<D>& x,
+                                                  Row&& row) {
   int c[D];
   for (int a = 0; a < D; ++a) c[a] = s.coordinate(x[a], a);
   const int r = s.reach;
@@ -121,7 +138,7 @@ DAMSPH_HD inline void for_each_candidate_row(const CellGridShape<D>& s, const st
       if (z < 0 || z >= s.dims[1]) continue;
       int first_cell[2] = {x_lo, z};
       const std::int64_t first = s.linear(first_cell);
-      row(begin[first], begin[first + (x_hi - x_lo) + 1]);
+      row(first, first + (x_hi - x_lo) + 1);
     }
   } else {
     for (int z = c[2] - r; z <= c[2] + r; ++z) {
@@ -130,10 +147,20 @@ DAMSPH_HD inline void for_each_candidate_row(const CellGridShape<D>& s, const st
         if (y < 0 || y >= s.dims[1]) continue;
         int first_cell[3] = {x_lo, y, z};
         const std::int64_t first = s.linear(first_cell);
-        row(begin[first], begin[first + (x_hi - x_lo) + 1]);
+        row(first, first + (x_hi - x_lo) + 1);
       }
     }
   }
+}
+
+/// Calls row(b, e) for every contiguous range [b, e) of sorted particles in
+/// the cells around x (its own cell included), in for_each_candidate_cell_row's order.
+template <int D, class Row>
+DAMSPH_HD inline void for_each_candidate_row(const CellGridShape<D>& s, const std::uint32_t* begin,
+                                             const Vec<D>& x, Row&& row) {
+  for_each_candidate_cell_row<D>(s, x, [&](std::int64_t first, std::int64_t last) {
+    row(begin[first], begin[last]);
+  });
 }
 
 /// Calls visit(j) for every particle j in the cells around x (its own cell

@@ -20,17 +20,28 @@ DAMSPH_HD inline void symplectic_predictor(Real dt, const Vec<D>& r0, const Vec<
   rho = rho0 + half * drho;
 }
 
-/// ... and corrector with the rates at t + dt/2:
-///   v^{n+1} = v^n + dt f^{n+1/2},  r^{n+1} = r^n + dt (v^n + v^{n+1})/2,
+/// ... and corrector with the rates at t + dt/2, r holding r^{n+1/2}:
+///   v^{n+1} = v^n + dt f^{n+1/2},  r^{n+1} = r^{n+1/2} + dt/2 v^{n+1},
 ///   rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -(drho/rho)^{n+1/2} dt.
+/// The position is DualSPHysics' r^n + dt (v^n + v^{n+1})/2, since the
+/// predictor's r^{n+1/2} = r^n + dt/2 v^n: the same step without keeping
+/// r^n (24 B per particle in 3D), one rounding of the position more (about
+/// 1e-16 of it, nothing next to the scheme's O(dt^3) per step).
 template <int D>
-DAMSPH_HD inline void symplectic_corrector(Real dt, const Vec<D>& r0, const Vec<D>& v0, Real rho0,
-                                           Real rho_half, const Vec<D>& f, Real drho, Vec<D>& r,
-                                           Vec<D>& v, Real& rho) {
+DAMSPH_HD inline void symplectic_corrector(Real dt, const Vec<D>& v0, Real rho0, Real rho_half,
+                                           const Vec<D>& f, Real drho, Vec<D>& r, Vec<D>& v,
+                                           Real& rho) {
   const Real eps = -(drho / rho_half) * dt;
   rho = rho0 * (2 - eps) / (2 + eps);
   v = v0 + dt * f;
-  r = r0 + (Real(0.5) * dt) * (v0 + v);
+  r = r + (Real(0.5) * dt) * v;
+}
+
+/// |r^{n+1} - r^n|^2 of a symplectic step, from v^n and v^{n+1} (the step
+/// moves a particle by dt (v^n + v^{n+1})/2): the "moved too far" exclusion.
+template <int D>
+DAMSPH_HD inline Real symplectic_displacement2(Real dt, const Vec<D>& v0, const Vec<D>& v) {
+  return norm2((Real(0.5) * dt) * (v0 + v));
 }
 
 /// Density of a boundary particle after the corrector (same law, no motion).
@@ -93,28 +104,30 @@ DAMSPH_HD inline void reflect_below_symmetry_plane(Vec<D>& r, Vec<D>& v, Vec<D>*
   }
 }
 
-/// The symplectic predictor of one particle (r0, v0, rho_0: the state at t).
+/// The symplectic predictor of one particle (v0, rho_0: the state at t,
+/// kept for the corrector; r holds r^n on entry and r^{n+1/2} on return).
 template <int D>
-DAMSPH_HD inline void symplectic_predictor_step(bool fluid, Real dt, Real rho_rest, const Vec<D>& r0,
-                                                const Vec<D>& v0, Real rho_0, const Vec<D>& f,
-                                                Real drho, Vec<D>& r, Vec<D>& v, Real& rho) {
+DAMSPH_HD inline void symplectic_predictor_step(bool fluid, Real dt, Real rho_rest, const Vec<D>& v0,
+                                                Real rho_0, const Vec<D>& f, Real drho, Vec<D>& r,
+                                                Vec<D>& v, Real& rho) {
   if (fluid) {
+    const Vec<D> r0 = r;
     symplectic_predictor(dt, r0, v0, rho_0, f, drho, r, v, rho);
   } else {
     rho = dbc_wall_density(rho_0 + Real(0.5) * dt * drho, rho_rest);
   }
 }
 
-/// The symplectic corrector of one particle; rho holds rho^{n+1/2} on entry.
-/// mirror_y0: the symmetry plane y = 0 (reflect_below_symmetry_plane).
+/// The symplectic corrector of one particle; r and rho hold r^{n+1/2} and
+/// rho^{n+1/2} on entry. mirror_y0: the symmetry plane y = 0
+/// (reflect_below_symmetry_plane).
 template <int D>
 DAMSPH_HD inline void symplectic_corrector_step(bool fluid, Real dt, Real rho_rest, bool mirror_y0,
-                                                const Vec<D>& r0, const Vec<D>& v0, Real rho_0,
-                                                const Vec<D>& f, Real drho, Vec<D>& r, Vec<D>& v,
-                                                Real& rho) {
+                                                const Vec<D>& v0, Real rho_0, const Vec<D>& f,
+                                                Real drho, Vec<D>& r, Vec<D>& v, Real& rho) {
   const Real rho_half = rho;
   if (fluid) {
-    symplectic_corrector(dt, r0, v0, rho_0, rho_half, f, drho, r, v, rho);
+    symplectic_corrector(dt, v0, rho_0, rho_half, f, drho, r, v, rho);
     if (mirror_y0) reflect_below_symmetry_plane<D>(r, v, nullptr);
   } else {
     rho = dbc_wall_density(symplectic_density(dt, rho_0, rho_half, drho), rho_rest);

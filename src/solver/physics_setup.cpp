@@ -1,5 +1,9 @@
 #include "solver/physics_setup.hpp"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "solver/point_conversion.hpp"
 
 #include <algorithm>
@@ -54,7 +58,8 @@ std::vector<double> initial_density(const InitialParticles& initial, const Solve
   for (std::size_t k = 0; k < initial.size(); ++k) {
     if (initial.kind[k] != ParticleKind::Fluid) continue;
     const Point3& x = initial.position[k];
-    auto [it, fresh] = top.emplace(key(column_index(x, 0), column_index(x, 1)), x[2]);
+    // (try_emplace: no node allocated for a column already there)
+    auto [it, fresh] = top.try_emplace(key(column_index(x, 0), column_index(x, 1)), x[2]);
     if (!fresh && x[2] > it->second) it->second = x[2];
   }
   const auto reach = static_cast<std::int64_t>(std::ceil(2 * s.h / s.dp));
@@ -82,31 +87,52 @@ std::vector<double> initial_density(const InitialParticles& initial, const Solve
 }
 
 template <int D>
-ParticleArrays<D> make_particle_arrays(const InitialParticles& initial, const SolverSettings& s) {
+ParticleArrays<D> make_particle_arrays(InitialParticles&& initial, const SolverSettings& s) {
   ParticleArrays<D> p;
   const std::size_t n = initial.size();
   p.density = initial_density(initial, s);
-  p.resize_state(n);  // the derived fields are the backend's to allocate
+  p.density_old = p.density;
+  // Field by field, each of the case's freed once converted.
   std::vector<std::pair<std::uint32_t, Point3>> moving;
+  p.position.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Point3& x = initial.position[k];
-    const Point3 v = initial.velocity.empty() ? Point3{0, 0, 0} : initial.velocity[k];
-    p.position[k] = from_point3<D>(x);
-    p.velocity[k] = from_point3<D>(v);
-    p.velocity_old[k] = p.velocity[k];
-    p.density_old[k] = p.density[k];
-    p.id[k] = static_cast<std::uint32_t>(k);
-    p.mk[k] = initial.mk[k];
-    p.kind[k] = initial.kind[k];
-    if (p.kind[k] == ParticleKind::MovingBound) moving.emplace_back(p.id[k], x);
+    p.position[k] = from_point3<D>(initial.position[k]);
+    if (initial.kind[k] == ParticleKind::MovingBound)
+      moving.emplace_back(static_cast<std::uint32_t>(k), initial.position[k]);
   }
+  std::vector<Point3>().swap(initial.position);
   p.moving = MovingReferences::from(std::move(moving));
+  p.velocity.resize(n);
+  for (std::size_t k = 0; k < n && !initial.velocity.empty(); ++k)
+    p.velocity[k] = from_point3<D>(initial.velocity[k]);
+  std::vector<Point3>().swap(initial.velocity);
+  p.velocity_old = p.velocity;
+  p.id.resize(n);
+  for (std::size_t k = 0; k < n; ++k) p.id[k] = static_cast<std::uint32_t>(k);
+  p.mk = std::move(initial.mk);
+  p.kind = std::move(initial.kind);
+  initial = InitialParticles{};
+  p.resize_state(n);  // (every field has n entries already; the derived fields are the backend's)
+#if defined(__GLIBC__)
+  // The case's build (its lattice of millions of small nodes) and its
+  // particles are freed by now; glibc keeps freed heap pages mapped unless
+  // asked, and the run's peak resident memory would count them.
+  malloc_trim(0);
+#endif
   return p;
+}
+
+template <int D>
+ParticleArrays<D> make_particle_arrays(const InitialParticles& initial, const SolverSettings& s) {
+  InitialParticles copy = initial;
+  return make_particle_arrays<D>(std::move(copy), s);
 }
 
 template PhysicsParams<2> make_physics_params<2>(const SolverSettings&);
 template PhysicsParams<3> make_physics_params<3>(const SolverSettings&);
 template ParticleArrays<2> make_particle_arrays<2>(const InitialParticles&, const SolverSettings&);
 template ParticleArrays<3> make_particle_arrays<3>(const InitialParticles&, const SolverSettings&);
+template ParticleArrays<2> make_particle_arrays<2>(InitialParticles&&, const SolverSettings&);
+template ParticleArrays<3> make_particle_arrays<3>(InitialParticles&&, const SolverSettings&);
 
 }  // namespace damsph

@@ -16,6 +16,12 @@ PhysicsParams<D> make_physics_params(const SolverSettings& s);
 /// boundaries.
 template <int D>
 ParticleArrays<D> make_particle_arrays(const InitialParticles& initial, const SolverSettings& s);
+/// The same, freeing each of the case's fields as soon as it is converted
+/// (initial is left empty): the case and the solver's arrays are not both
+/// held whole at once, so the build's peak stays under the run's (51 B per
+/// particle less in 3D than with a copy).
+template <int D>
+ParticleArrays<D> make_particle_arrays(InitialParticles&& initial, const SolverSettings& s);
 
 /// Hydrostatic initial density of each fluid particle: the pressure of the
 /// water column above it, rho0 |g| (z_top + dp/2 - z), turned into density by

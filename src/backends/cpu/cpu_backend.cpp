@@ -1,5 +1,6 @@
 #include "backends/cpu/cpu_backend.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -32,13 +33,22 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
   // particle at least each), rewritten by compute_rates after every sort:
   // the displacements left in sound_speed by the last integration have been
   // read by then (exclusions come at the end of a step, sorts at the start).
+  // The cells up to the highest occupied one on each axis (cut_to_occupied:
+  // the same order and rows as the whole domain's grid, fewer empty cells).
+  int hi_cell[D];
+  for (int a = 0; a < D; ++a) hi_cell[a] = 0;
+  const Vec<D>* position = particles_.position.data();
+#pragma omp parallel for schedule(static) reduction(max : hi_cell[:D]) if (n >= kMinParallelSize)
+  for (std::int64_t k = 0; k < n; ++k)
+    for (int a = 0; a < D; ++a) hi_cell[a] = std::max(hi_cell[a], shape.coordinate(position[k][a], a));
+  const CellGridShape<D> occupied = cut_to_occupied(shape, hi_cell);
   std::uint32_t* order = nullptr;
   particles_.visit_derived([&](auto& d) {
     static_assert(sizeof(d.sound_speed[0]) >= sizeof(std::uint32_t));
     d.sound_speed.resize(count);
     d.pressure_term.resize(count);
     order = reinterpret_cast<std::uint32_t*>(d.sound_speed.data());
-    sort_into_cells(particles_.position.data(), count, shape, grid_, order,
+    sort_into_cells(particles_.position.data(), count, occupied, grid_, order,
                     reinterpret_cast<std::uint32_t*>(d.pressure_term.data()));
   });
   // Each field is gathered into a scratch and copied back: no second copy
@@ -101,21 +111,19 @@ RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
 
 // The integrators read the rates in the derived fields' scalar, as doubles
 // (a float converts exactly), and leave |r^{n+1} - r^n|^2 in sound_speed
-// for flag_exclusions (free until the next rates).
+// for flag_exclusions (free until the next rates). Neither scheme keeps r^n.
 
 template <int D>
 void CpuBackend<D>::symplectic_predictor(Real dt, Real rho0) {
   ParticleArrays<D>& p = particles_;
-  p.position_old.resize(p.size());  // kept from now on (the sort permutes it)
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   p.visit_derived([&](auto& d) {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
     for (std::int64_t i = 0; i < n; ++i) {
-      p.position_old[i] = p.position[i];
       p.velocity_old[i] = p.velocity[i];
       p.density_old[i] = p.density[i];
-      symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.position_old[i],
-                                p.velocity_old[i], p.density_old[i], vec_cast<Real>(d.acceleration[i]),
+      symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.velocity_old[i],
+                                p.density_old[i], vec_cast<Real>(d.acceleration[i]),
                                 Real(d.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
     }
   });
@@ -124,17 +132,18 @@ void CpuBackend<D>::symplectic_predictor(Real dt, Real rho0) {
 template <int D>
 void CpuBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
   ParticleArrays<D>& p = particles_;
-  if (p.position_old.size() != p.size())
-    throw std::logic_error("CpuBackend::symplectic_corrector before the predictor");
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   p.visit_derived([&](auto& d) {
     using S = typename std::decay_t<decltype(d.sound_speed)>::value_type;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
     for (std::int64_t i = 0; i < n; ++i) {
-      symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.position_old[i],
+      symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0,
                                 p.velocity_old[i], p.density_old[i], vec_cast<Real>(d.acceleration[i]),
                                 Real(d.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
-      d.sound_speed[i] = static_cast<S>(norm2(p.position[i] - p.position_old[i]));
+      // (a wall particle does not move: its prescribed motion is applied apart)
+      d.sound_speed[i] = p.kind[i] == ParticleKind::Fluid
+                             ? static_cast<S>(symplectic_displacement2(dt, p.velocity_old[i], p.velocity[i]))
+                             : S(0);
     }
   });
 }

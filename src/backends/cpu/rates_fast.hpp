@@ -27,9 +27,27 @@ struct FastRatesScratch {
   // position[i][a], one array per axis (between evaluations, the sort's
   // permutation scratch: CpuBackend::sort)
   std::vector<Real> coordinate[D];
-  std::vector<std::uint8_t> fluid;  // 1 for a fluid particle
-  std::vector<std::uint32_t> fluid_before;  // fluid particles in [0, i): rows without fluid are skipped
+  // Bit c of word c / 64: cell c holds a fluid particle (a boundary
+  // particle's rows without fluid are skipped). 1 bit per cell.
+  std::vector<std::uint64_t> fluid_cells;
 };
+
+/// Whether particle j is fluid, from the kind array (ParticleKind::Fluid is
+/// 0, which the vector filters test bytewise).
+inline bool is_fluid(const ParticleKind* kind, std::uint32_t j) { return kind[j] == ParticleKind::Fluid; }
+static_assert(static_cast<int>(ParticleKind::Fluid) == 0 && sizeof(ParticleKind) == 1,
+              "the row filters read fluid as a zero byte of the kind array");
+
+/// Whether any of the cells [first, last) (at most 64) holds fluid.
+inline bool any_fluid_cell(const std::uint64_t* bits, std::int64_t first, std::int64_t last) {
+  const int count = static_cast<int>(last - first);
+  const std::int64_t word = first >> 6;
+  const int offset = static_cast<int>(first & 63);
+  std::uint64_t v = bits[word] >> offset;
+  if (offset + count > 64) v |= bits[word + 1] << (64 - offset);
+  const std::uint64_t mask = count >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1;
+  return (v & mask) != 0;
+}
 
 namespace fast_rates_detail {
 
@@ -40,7 +58,7 @@ namespace fast_rates_detail {
 /// count advanced by the test's outcome.
 template <int D, bool FluidOnly>
 inline std::uint32_t filter_row(const Vec<D>& x, const Real* const* coordinate,
-                                const std::uint8_t* fluid, bool mirrored, Real support2,
+                                const ParticleKind* kind, bool mirrored, Real support2,
                                 std::uint32_t b, std::uint32_t e, Real* __restrict r2,
                                 std::uint32_t* __restrict list, std::uint32_t m) {
   const std::uint32_t count = e - b;
@@ -65,7 +83,7 @@ inline std::uint32_t filter_row(const Vec<D>& x, const Real* const* coordinate,
   for (std::uint32_t k = 0; k < count; ++k) {
     list[m] = b + k;
     bool keep = (r2[k] < support2) & (r2[k] != 0);
-    if constexpr (FluidOnly) keep = keep & (fluid[b + k] != 0);
+    if constexpr (FluidOnly) keep = keep & is_fluid(kind, b + k);
     m += keep ? 1u : 0u;
   }
   return m;
@@ -91,11 +109,13 @@ RowSimd row_simd();
 /// distance test of 4 or 8 candidates at once, then the indices kept written
 /// compacted. It may write up to 8 entries past the ones it keeps: list must
 /// have room for m + (e - b) + 8.
+/// kind has size entries (the filters read no kind at or past it).
 template <int D>
 using RowFilter = std::uint32_t (*)(const Vec<D>& x, const Real* const* coordinate,
-                                    const std::uint8_t* fluid, bool fluid_only, bool mirrored,
-                                    Real support2, std::uint32_t b, std::uint32_t e,
-                                    std::uint32_t* list, std::uint32_t m);
+                                    const ParticleKind* kind, std::uint32_t size,
+                                    bool fluid_only, bool mirrored, Real support2,
+                                    std::uint32_t b, std::uint32_t e, std::uint32_t* list,
+                                    std::uint32_t m);
 
 /// The row filter for s (null for Scalar: then filter_row runs).
 template <int D>
@@ -103,8 +123,7 @@ RowFilter<D> row_filter(RowSimd s);
 
 /// The fields of every particle that a fluid particle's pairs read: the
 /// positions as one array per axis (the filters' copy), the velocities as
-/// the particles' own array, the rest one array per field (fluid flags
-/// padded by 8).
+/// the particles' own array, the rest one array per field.
 template <int D>
 struct RowSources {
   const Real* coordinate[D];
@@ -112,8 +131,8 @@ struct RowSources {
   const Real* density;
   const float* pressure_term;  // the derived fields, in float (the fused rows' precision)
   const float* sound;
-  const std::uint8_t* fluid;
-  std::uint32_t size;  // particles in each array (the filters may read whole vectors below it)
+  const ParticleKind* kind;
+  std::uint32_t size;  // particles in each array (the filters read nothing at or past it)
 };
 
 template <int D, class T>
@@ -144,26 +163,28 @@ bool fused_rows_enabled();
 template <int D>
 inline std::uint32_t gather_neighbours(const CellGridShape<D>& shape, const std::uint32_t* begin,
                                        const Vec<D>& x, const Vec<D>& cell_point,
-                                       const Real* const* coordinate, const std::uint8_t* fluid,
-                                       const std::uint32_t* fluid_before, bool fluid_only, bool mirrored, Real support2,
+                                       const Real* const* coordinate, const ParticleKind* kind,
+                                       std::uint32_t size, const std::uint64_t* fluid_cells,
+                                       bool fluid_only, bool mirrored, Real support2,
                                        RowFilter<D> vector_filter,
                                        std::vector<std::uint32_t>& list,
                                        std::vector<Real>& distance2) {
   std::uint32_t m = 0;
-  for_each_candidate_row<D>(shape, begin, cell_point, [&](std::uint32_t b, std::uint32_t e) {
+  for_each_candidate_cell_row<D>(shape, cell_point, [&](std::int64_t first, std::int64_t last) {
     // A boundary particle sees fluid neighbours only: a row without fluid
     // adds nothing (most wall particles, away from the water).
-    if (fluid_only && fluid_before[e] == fluid_before[b]) return;
+    if (fluid_only && !any_fluid_cell(fluid_cells, first, last)) return;
+    const std::uint32_t b = begin[first], e = begin[last];
     // + 8: the vector filters may write past the entries they keep.
     if (list.size() < std::size_t(m) + (e - b) + 8) list.resize(2 * (std::size_t(m) + (e - b)) + 8);
     if (vector_filter) {
-      m = vector_filter(x, coordinate, fluid, fluid_only, mirrored, support2, b, e, list.data(), m);
+      m = vector_filter(x, coordinate, kind, size, fluid_only, mirrored, support2, b, e, list.data(), m);
       return;
     }
     if (distance2.size() < e - b) distance2.resize(2 * std::size_t(e - b));
-    m = fluid_only ? filter_row<D, true>(x, coordinate, fluid, mirrored, support2, b, e,
+    m = fluid_only ? filter_row<D, true>(x, coordinate, kind, mirrored, support2, b, e,
                                          distance2.data(), list.data(), m)
-                   : filter_row<D, false>(x, coordinate, fluid, mirrored, support2, b, e,
+                   : filter_row<D, false>(x, coordinate, kind, mirrored, support2, b, e,
                                           distance2.data(), list.data(), m);
   });
   return m;
@@ -223,7 +244,7 @@ template <int D, class T>
 inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32_t* nb,
                        std::uint32_t m, bool mirrored, const Vec<D>* position,
                        const Vec<D>* velocity, const Real* density, const T* pressure_term,
-                       const T* sound, const std::uint8_t* fluid, NeighbourBlock<D, T>& blk) {
+                       const T* sound, const ParticleKind* kind, NeighbourBlock<D, T>& blk) {
   const Real sign = mirrored ? Real(-1) : Real(1);
   // Two passes: the vectors, then the scalars (fewer live pointers per loop,
   // so none of them is spilled to the stack). The mirror image of j has
@@ -243,7 +264,7 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
     blk.rho_sum[k] = static_cast<T>(a.density + density[j]);
     blk.pressure_sum[k] = static_cast<T>(a.pressure_term + Real(pressure_term[j]));
     blk.sound_sum[k] = static_cast<T>(a.sound_speed + Real(sound[j]));
-    blk.fluid[k] = fluid[j] != 0 ? T(1) : T(0);
+    blk.fluid[k] = is_fluid(kind, j) ? T(1) : T(0);
   }
   pad_block(blk, m);
 }
@@ -379,7 +400,6 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const RowToBlock<D> fused_rows = row_to_block<D>(simd);
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
-  scratch.fluid.resize(p.size() + 8);  // + 8: the AVX-512 row filter reads 8 flags at a time
   const TaitEos& eos = params.eos;
   // The derived fields in T (ParticleArrays::use_derived of it first).
   DerivedFields<D, T>& d = p.template derived<T>();
@@ -391,12 +411,28 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
     d.sound_speed[i] = static_cast<T>(eos.sound_speed(rho));
     d.pressure_term[i] = static_cast<T>(eos.pressure(rho) / (rho * rho));
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
-    scratch.fluid[i] = p.kind[i] == ParticleKind::Fluid ? 1 : 0;
   }
-  scratch.fluid_before.resize(p.size() + 1);
-  scratch.fluid_before[0] = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    scratch.fluid_before[i + 1] = scratch.fluid_before[i] + scratch.fluid[i];
+  const ParticleKind* kind = p.kind.data();
+  const std::uint32_t* begin = grid.begin.data();
+  {
+    // The cells that hold fluid, 64 per word (+ 1 word: any_fluid_cell may
+    // read the word after the last).
+    const std::int64_t cells = grid.shape.cell_count();
+    const std::int64_t words = cells / 64 + 2;
+    scratch.fluid_cells.resize(static_cast<std::size_t>(words));
+    std::uint64_t* bits = scratch.fluid_cells.data();
+#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
+    for (std::int64_t w = 0; w < words; ++w) {
+      std::uint64_t v = 0;
+      for (std::int64_t cell = 64 * w; cell < std::min(64 * w + 64, cells); ++cell)
+        for (std::uint32_t j = begin[cell]; j < begin[cell + 1]; ++j)
+          if (is_fluid(kind, j)) {
+            v |= std::uint64_t(1) << (cell - 64 * w);
+            break;
+          }
+      bits[w] = v;
+    }
+  }
 
   const Real support2 = 4 * params.h * params.h;
   const Vec<D>* position = p.position.data();
@@ -404,9 +440,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const Real* density = p.density.data();
   const T* sound = d.sound_speed.data();
   const T* pressure_term = d.pressure_term.data();
-  const std::uint8_t* fluid = scratch.fluid.data();
-  const std::uint32_t* fluid_before = scratch.fluid_before.data();
-  const std::uint32_t* begin = grid.begin.data();
+  const std::uint64_t* fluid_cells = scratch.fluid_cells.data();
+  const std::uint32_t size = static_cast<std::uint32_t>(p.size());
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
   RowSources<D> sources{};
@@ -417,8 +452,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
     sources.pressure_term = pressure_term;
     sources.sound = sound;
   }
-  sources.fluid = fluid;
-  sources.size = static_cast<std::uint32_t>(p.size());
+  sources.kind = kind;
+  sources.size = size;
 
   // The vectorised pair loop needs the hydrostatic term's series to hold for
   // every pair (true unless c0 is tiny); otherwise the pairs run one by one.
@@ -448,7 +483,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
         mirror_pass = params.mirror_y0 && ri[1] < 2 * params.h;
         mirror_point[1] = -ri[1];
       }
-      const bool i_fluid = fluid[i] != 0;
+      const bool i_fluid = is_fluid(kind, static_cast<std::uint32_t>(i));
       const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
       // The pairs of i with the listed j (mirrored: y -> -y, v_y -> -v_y),
       // in list order, as the reference loop visits them.
@@ -459,7 +494,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
           for (std::uint32_t k0 = 0; k0 < m; k0 += NeighbourBlock<D, T>::kChunk) {
             const std::uint32_t count = std::min(m - k0, NeighbourBlock<D, T>::kChunk);
             fill_block<D, T>(ri, a, nb + k0, count, mirrored, position, velocity, density,
-                             pressure_term, sound, fluid, block);
+                             pressure_term, sound, kind, block);
             fluid_pairs_dispatch(c, kernel, block, count, rates);
           }
         } else if (i_fluid) {
@@ -468,7 +503,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
             Vec<D> xj, vj;
             neighbour_image(position, velocity, j, mirrored, xj, vj);
             const Vec<D> rab = ri - xj;
-            const bool j_fluid = fluid[j] != 0;
+            const bool j_fluid = is_fluid(kind, j);
             const PairSide<D> b{vj, density[j], sound[j], pressure_term[j]};
             const PairInput<D, T> in = pair_input<T>(rab, a, b);
             const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
@@ -517,12 +552,12 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
         }
       }
       if (!done) {
-        run(gather_neighbours<D>(grid.shape, begin, ri, ri, coordinate, fluid, fluid_before,
+        run(gather_neighbours<D>(grid.shape, begin, ri, ri, coordinate, kind, size, fluid_cells,
                                  !i_fluid, false, support2, vector_filter, list, distance2),
             false);
         if (mirror_pass)
-          run(gather_neighbours<D>(grid.shape, begin, ri, mirror_point, coordinate, fluid,
-                                   fluid_before, !i_fluid, true, support2, vector_filter, list,
+          run(gather_neighbours<D>(grid.shape, begin, ri, mirror_point, coordinate, kind, size,
+                                   fluid_cells, !i_fluid, true, support2, vector_filter, list,
                                    distance2),
               true);
       }

@@ -86,15 +86,29 @@ __attribute__((target("avx512f,avx512vl"))) inline void load_components(const Re
 }
 
 
+// The fluid particles among the n <= 8 particles from kind (bit i: particle
+// i is fluid, i.e. its kind byte is 0), reading none at or past size: the
+// bytes past it read as not fluid. SSE2 only: callable from every target.
+inline unsigned fluid_bits(const ParticleKind* kind, std::uint32_t k, std::uint32_t size, unsigned n) {
+  std::uint64_t bytes = ~std::uint64_t(0);
+  if (k + n <= size)
+    std::memcpy(&bytes, kind + k, n);
+  else
+    std::memcpy(&bytes, kind + k, size - k);
+  const __m128i v = _mm_cvtsi64_si128(static_cast<long long>(bytes));
+  const unsigned zero_bytes = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())));
+  return zero_bytes & ((1u << n) - 1u);
+}
+
 // filter_row for 8 candidates at a time: the squared distance as filter_row
 // computes it (the same operations in the same order, no FMA), the tests as a
 // mask, the indices kept written by a compress-store. The list is the same,
 // element for element.
 template <int D>
 __attribute__((target("avx512f,avx512vl"))) std::uint32_t filter_row_avx512(
-    const Vec<D>& x, const Real* const* coordinate, const std::uint8_t* fluid, bool fluid_only,
-    bool mirrored, Real support2, std::uint32_t b, std::uint32_t e, std::uint32_t* list,
-    std::uint32_t m) {
+    const Vec<D>& x, const Real* const* coordinate, const ParticleKind* kind, std::uint32_t size,
+    bool fluid_only, bool mirrored, Real support2, std::uint32_t b, std::uint32_t e,
+    std::uint32_t* list, std::uint32_t m) {
   const __m512d x0 = _mm512_set1_pd(x[0]), x1 = _mm512_set1_pd(x[1]);
   const __m512d x2 = _mm512_set1_pd(D == 3 ? x[2] : 0.0);
   const __m512d sign = _mm512_set1_pd(D == 3 && mirrored ? -1.0 : 1.0);
@@ -117,15 +131,8 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t filter_row_avx512(
     }
     unsigned keep = _mm512_mask_cmp_pd_mask(live, r2, limit, _CMP_LT_OQ) &
                     _mm512_cmp_pd_mask(r2, zero, _CMP_NEQ_OQ);
-    if (fluid_only) {
-      // The 8 flags (each 0 or 1) as the bits of one byte: flag i sits at bit
-      // 8 i; the product moves it to bit 56 + i, and no two partial products
-      // share a bit, so nothing carries. Past e the flags are other particles'
-      // (or the array's padding), masked out by live above.
-      std::uint64_t flags;
-      std::memcpy(&flags, fluid + k, sizeof flags);
-      keep &= static_cast<unsigned>((flags * 0x0102040810204080ULL) >> 56);
-    }
+    // Past e the kinds are other particles', masked out by live above.
+    if (fluid_only) keep &= fluid_bits(kind, k, size, 8);
     const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
     _mm256_mask_compressstoreu_epi32(list + m, static_cast<__mmask8>(keep), index);
     m += static_cast<std::uint32_t>(__builtin_popcount(keep));
@@ -171,9 +178,11 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
   }
   const Real* density = src.density;
   const float *pressure_term = src.pressure_term, *sound = src.sound;
-  const std::uint8_t* fluid_flags = src.fluid;
+  const ParticleKind* kind = src.kind;
+  const std::uint32_t size = src.size;
   float *rho_b = blk.rho_b, *rho_diff = blk.rho_diff, *rho_sum = blk.rho_sum;
   float *pressure_sum = blk.pressure_sum, *sound_sum = blk.sound_sum, *fluid_out = blk.fluid;
+  const __m256 one = _mm256_set1_ps(1.0f);
   for (std::uint32_t k = b; k < e; k += 8) {
     const std::uint32_t left = e - k;
     const __mmask8 live = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
@@ -207,9 +216,8 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     const __m512d c_j = _mm512_maskz_cvtps_pd(live, _mm256_maskz_loadu_ps(live, sound + k));
     append_kept(pressure_sum, m, keep, _mm512_add_pd(pt_a, pt_j));
     append_kept(sound_sum, m, keep, _mm512_add_pd(c_a, c_j));
-    // The 8 fluid flags (0 or 1; the array is padded by 8) as 1.0f or 0.0f.
-    const __m128i flags = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(fluid_flags + k));
-    const __m256 fluid = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(flags));
+    // The 8 kinds as 1.0f for fluid, else 0.0f.
+    const __m256 fluid = _mm256_maskz_mov_ps(static_cast<__mmask8>(fluid_bits(kind, k, size, 8)), one);
     _mm256_storeu_ps(fluid_out + m, _mm256_maskz_compress_ps(keep, fluid));
     m += static_cast<std::uint32_t>(__builtin_popcount(keep));
   }
@@ -272,17 +280,10 @@ DAMSPH_AVX2 inline unsigned within_support(__m256d r2, __m256d limit, unsigned l
   return static_cast<unsigned>(_mm256_movemask_pd(inside)) & live_bits;
 }
 
-// The 4 fluid flags from fluid (each 0 or 1; the array is padded by 8) as 4 bits.
-DAMSPH_AVX2 inline unsigned fluid_bits(const std::uint8_t* fluid) {
-  std::int32_t flags;
-  std::memcpy(&flags, fluid, sizeof flags);
-  const __m128i v = _mm_cvtsi32_si128(flags);
-  return static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpgt_epi8(v, _mm_setzero_si128()))) & 0xfu;
-}
-
 template <int D>
 DAMSPH_AVX2 std::uint32_t filter_row_avx2(const Vec<D>& x, const Real* const* coordinate,
-                                          const std::uint8_t* fluid, bool fluid_only, bool mirrored,
+                                          const ParticleKind* kind, std::uint32_t size,
+                                          bool fluid_only, bool mirrored,
                                           Real support2, std::uint32_t b, std::uint32_t e,
                                           std::uint32_t* list, std::uint32_t m) {
   __m256d xa[D];
@@ -296,7 +297,7 @@ DAMSPH_AVX2 std::uint32_t filter_row_avx2(const Vec<D>& x, const Real* const* co
     __m256d d[D];
     const __m256d r2 = distance2_avx2<D>(xa, sign, coordinate, k, live_mask_pd(left), d);
     unsigned keep = within_support(r2, limit, live_bits);
-    if (fluid_only) keep &= fluid_bits(fluid + k);
+    if (fluid_only) keep &= fluid_bits(kind, k, size, 4);
     const __m128i index = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), lane);
     const __m128 packed = _mm_permutevar_ps(_mm_castsi128_ps(index), compress4_permutation(keep));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(list + m), _mm_castps_si128(packed));
@@ -380,7 +381,8 @@ struct RowToBlockAvx2 {
   const Real* velocity;
   const Real* density;
   const float *pressure_term, *sound;
-  const std::uint8_t* fluid_flags;
+  const ParticleKind* kind;
+  std::uint32_t size;
   float *rab[D], *vab[D], *rho_b, *rho_diff, *rho_sum, *pressure_sum, *sound_sum, *fluid;
 
   // The 8 candidates from k (`left` of them in the row) appended at m.
@@ -430,9 +432,17 @@ struct RowToBlockAvx2 {
                  _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k + 4, left_hi)));
     append_kept8(sound_sum, m, perm, _mm256_add_pd(c_a, load4_ps_as_pd<Whole>(sound + k, left)),
                  _mm256_add_pd(c_a, load4_ps_as_pd<Whole>(sound + k + 4, left_hi)));
-    // The 8 fluid flags (0 or 1; the array is padded by 8) as 1.0f or 0.0f.
-    const __m256 flags = _mm256_cvtepi32_ps(
-        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(fluid_flags + k))));
+    // The 8 kinds as 1.0f for fluid (a zero byte), else 0.0f.
+    __m128i kinds;
+    if constexpr (Whole) {
+      kinds = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(kind + k));
+    } else {
+      std::uint64_t bytes = ~std::uint64_t(0);  // past the array: not fluid
+      std::memcpy(&bytes, kind + k, size - k);
+      kinds = _mm_cvtsi64_si128(static_cast<long long>(bytes));
+    }
+    const __m256i is_fluid = _mm256_cvtepi8_epi32(_mm_cmpeq_epi8(kinds, _mm_setzero_si128()));
+    const __m256 flags = _mm256_and_ps(_mm256_castsi256_ps(is_fluid), _mm256_set1_ps(1.0f));
     _mm256_storeu_ps(fluid + m, _mm256_permutevar8x32_ps(flags, perm));
     return m + static_cast<std::uint32_t>(__builtin_popcount(keep));
   }
@@ -467,7 +477,8 @@ DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& 
   r.density = src.density;
   r.pressure_term = src.pressure_term;
   r.sound = src.sound;
-  r.fluid_flags = src.fluid;
+  r.kind = src.kind;
+  r.size = src.size;
   r.rho_b = blk.rho_b;
   r.rho_diff = blk.rho_diff;
   r.rho_sum = blk.rho_sum;

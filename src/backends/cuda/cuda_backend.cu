@@ -7,9 +7,8 @@
 //   labels       id (4), mk (2), kind (1)                          7
 //   derived      pressure_term, sound_speed (2 x 8)                16
 //   rates        acceleration (8D), density_rate (8)               8D + 8
-//   = 32D + 47 bytes: 143 B in 3D, 111 B in 2D; plus position_old (8D) once
-//   a symplectic step needs it (Verlet does without: 167 B in 3D then),
-//   4 B per cell (cells of h: about 0.6 per particle in SPHERIC Test 2 at dp
+//   = 32D + 47 bytes: 143 B in 3D, 111 B in 2D, for either scheme (neither
+//   keeps r^n: time_integration.hpp), 4 B per cell (cells of h: about 0.6 per particle in SPHERIC Test 2 at dp
 //   0.0053), the cub sort's temporary storage, and with moving
 //   boundaries 4 B per id up to the largest moving one plus 24 B per
 //   moving particle.
@@ -97,7 +96,7 @@ class CudaBackend final : public Backend<D> {
 
   ParticleArrays<D> host_;
   std::size_t n_ = 0, capacity_ = 0;
-  DeviceBuffer<Vec<D>> position_, velocity_, position_old_, velocity_old_, acceleration_;
+  DeviceBuffer<Vec<D>> position_, velocity_, velocity_old_, acceleration_;
   DeviceBuffer<Real> density_, density_old_, pressure_term_, sound_speed_, density_rate_;
   DeviceBuffer<std::uint32_t> id_;
   DeviceBuffer<std::uint16_t> mk_;
@@ -124,7 +123,6 @@ void CudaBackend<D>::allocate(std::size_t capacity) {
   for (auto* b : {&position_, &velocity_, &velocity_old_, &acceleration_}) b->allocate(capacity);
   for (auto* b : {&density_, &density_old_, &pressure_term_, &sound_speed_, &density_rate_})
     b->allocate(capacity);
-  if (!position_old_.empty()) position_old_.allocate(capacity);
   id_.allocate(capacity);
   mk_.allocate(capacity);
   kind_.allocate(capacity);
@@ -141,8 +139,6 @@ void CudaBackend<D>::upload_all() {
   density_.upload(h.density.data(), n_);
   velocity_old_.upload(h.velocity_old.data(), n_);
   density_old_.upload(h.density_old.data(), n_);
-  // (r^n is not state between steps: the device's, if any, is set by the next predictor.)
-  if (!position_old_.empty() && h.position_old.size() == n_) position_old_.upload(h.position_old.data(), n_);
   id_.upload(h.id.data(), n_);
   mk_.upload(h.mk.data(), n_);
   kind_.upload(h.kind.data(), n_);
@@ -183,20 +179,12 @@ void CudaBackend<D>::sync_to_host() {
   DerivedFields<D, Real>& d = h.template derived<Real>();
   acceleration_.download(d.acceleration.data(), n_);
   density_rate_.download(d.density_rate.data(), n_);
-  // Verlet keeps no r^n on the device, nor then the host (between steps r^n
-  // is not state: every step sets it before using it).
-  if (!position_old_.empty()) {
-    h.position_old.resize(n_);
-    position_old_.download(h.position_old.data(), n_);
-  } else {
-    h.position_old.clear();
-  }
 }
 
 template <int D>
 cuda::DeviceParticles<D> CudaBackend<D>::view() {
   return cuda::DeviceParticles<D>{position_.data(), velocity_.data(), density_.data(),
-                                  position_old_.data(), velocity_old_.data(), density_old_.data(),
+                                  velocity_old_.data(), density_old_.data(),
                                   id_.data(), mk_.data(), kind_.data(), pressure_term_.data(),
                                   sound_speed_.data(), acceleration_.data(), density_rate_.data(),
                                   moving_slot_by_id_.data(), moving_reference_.data(),
@@ -259,7 +247,6 @@ void CudaBackend<D>::sort(const CellGridShape<D>& shape) {
     permute(position_, acceleration_, order);
     permute(velocity_, acceleration_, order);
     permute(velocity_old_, acceleration_, order);
-    if (!position_old_.empty()) permute(position_old_, acceleration_, order);
     permute(density_, density_rate_, order);
     permute(density_old_, density_rate_, order);
     // The keys are spent: pressure_term is the scratch of the small fields.
@@ -310,7 +297,6 @@ RateSummary CudaBackend<D>::compute_rates(const PhysicsParams<D>& params) {
 
 template <int D>
 void CudaBackend<D>::symplectic_predictor(Real dt, Real rho0) {
-  if (position_old_.empty()) position_old_.allocate(capacity_);
   if (n_ == 0) return;
   cuda::symplectic_predictor_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), dt, rho0);
   DAMSPH_CUDA_LAUNCHED("symplectic_predictor_kernel");
@@ -318,7 +304,6 @@ void CudaBackend<D>::symplectic_predictor(Real dt, Real rho0) {
 
 template <int D>
 void CudaBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
-  if (position_old_.empty()) throw std::logic_error("CudaBackend::symplectic_corrector before the predictor");
   if (n_ == 0) return;
   cuda::symplectic_corrector_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), dt, rho0, mirror_y0);
   DAMSPH_CUDA_LAUNCHED("symplectic_corrector_kernel");

@@ -34,7 +34,6 @@ struct DeviceParticles {
   Vec<D>* position;
   Vec<D>* velocity;
   Real* density;
-  Vec<D>* position_old;  // symplectic r^n; nullptr until a symplectic step needs it
   Vec<D>* velocity_old;
   Real* density_old;
   std::uint32_t* id;
@@ -182,12 +181,11 @@ template <int D>
 __global__ void symplectic_predictor_kernel(DeviceParticles<D> p, Real dt, Real rho0) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
-  p.position_old[i] = p.position[i];
   p.velocity_old[i] = p.velocity[i];
   p.density_old[i] = p.density[i];
-  symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.position_old[i],
-                            p.velocity_old[i], p.density_old[i], p.acceleration[i],
-                            p.density_rate[i], p.position[i], p.velocity[i], p.density[i]);
+  symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.velocity_old[i],
+                            p.density_old[i], p.acceleration[i], p.density_rate[i], p.position[i],
+                            p.velocity[i], p.density[i]);
 }
 
 /// Also leaves |r^{n+1} - r^n|^2 in sound_speed (free until the next rates)
@@ -196,10 +194,13 @@ template <int D>
 __global__ void symplectic_corrector_kernel(DeviceParticles<D> p, Real dt, Real rho0, bool mirror_y0) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
-  symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.position_old[i],
-                            p.velocity_old[i], p.density_old[i], p.acceleration[i],
-                            p.density_rate[i], p.position[i], p.velocity[i], p.density[i]);
-  p.sound_speed[i] = norm2(p.position[i] - p.position_old[i]);
+  symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.velocity_old[i],
+                            p.density_old[i], p.acceleration[i], p.density_rate[i], p.position[i],
+                            p.velocity[i], p.density[i]);
+  // (a wall particle does not move: its prescribed motion is applied apart)
+  p.sound_speed[i] = p.kind[i] == ParticleKind::Fluid
+                         ? symplectic_displacement2(dt, p.velocity_old[i], p.velocity[i])
+                         : Real(0);
 }
 
 /// Verlet keeps no r^n: the displacement it needs for the exclusions goes to

@@ -80,6 +80,8 @@ class Lattice {
     return found == nodes_.end() ? nullptr : &found->second;
   }
   void reserve_more(std::size_t extra) { nodes_.reserve(nodes_.size() + extra); }
+  /// Frees the nodes (the lattice's geometry stays: position, index_of).
+  void release_nodes() { std::unordered_map<std::uint64_t, NodeOwner>().swap(nodes_); }
   const std::unordered_map<std::uint64_t, NodeOwner>& nodes() const { return nodes_; }
 
  private:
