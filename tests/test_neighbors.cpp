@@ -117,5 +117,78 @@ TEST(CellGrid, SortIsStableAndDeterministic) {
     }
 }
 
+/// The grid cut to its occupied cells (what CpuBackend::sort uses) against
+/// the whole domain's grid: the same sorted order; for every particle and
+/// its mirror image in y = 0 (the points the force loops query) the same
+/// candidates in the same order; for points beyond the cut (clamped into
+/// its last cells, so with more candidates) the same neighbours within the
+/// support, in the same order. So every loop over neighbours gives the same
+/// result. The particles fill the lower part of a domain twice as tall
+/// (DualSPHysics' CaseDambreak), some of them below its origin (clamped into
+/// the edge cells).
+template <int D>
+void check_cut_grid(int reach) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<Real> u(0, 1);
+  Vec<D> lo, hi;
+  for (int a = 0; a < D; ++a) {
+    lo[a] = 0;
+    hi[a] = a == D - 1 ? 2.0 : 1.0;
+  }
+  std::vector<Vec<D>> x(3000);
+  for (auto& p : x)
+    for (int a = 0; a < D; ++a) p[a] = (a == D - 1 ? 0.9 : 0.7) * u(rng);
+  x[0][D - 1] = -0.05;  // below the origin: clamped to the first cells
+  x[1][0] = -0.2;
+  const auto shape = make_grid_shape<D>(lo, hi, 0.06, reach);
+  int hi_cell[D];
+  for (int a = 0; a < D; ++a) hi_cell[a] = 0;
+  for (const auto& p : x)
+    for (int a = 0; a < D; ++a) hi_cell[a] = std::max(hi_cell[a], shape.coordinate(p[a], a));
+  const auto cut = cut_to_occupied(shape, hi_cell);
+  EXPECT_LT(cut.cell_count(), shape.cell_count() / 2);  // not vacuous: most cells are cut
+  CellGrid<D> whole, part;
+  std::vector<std::uint32_t> order_whole, order_part, scratch;
+  sort_into_cells(x.data(), x.size(), shape, whole, order_whole, scratch);
+  sort_into_cells(x.data(), x.size(), cut, part, order_part, scratch);
+  ASSERT_EQ(order_whole, order_part);
+  std::vector<Vec<D>> sorted;
+  for (const auto& k : order_whole) sorted.push_back(x[k]);
+  const auto candidates_of = [&](const CellGrid<D>& g, const Vec<D>& q) {
+    std::vector<std::uint32_t> c;
+    for_each_candidate<D>(g.shape, g.begin.data(), q, [&](std::uint32_t j) { c.push_back(j); });
+    return c;
+  };
+  std::size_t candidates = 0;
+  for (Vec<D> q : sorted) {
+    const auto a = candidates_of(whole, q);
+    ASSERT_EQ(a, candidates_of(part, q));
+    candidates += a.size();
+    if constexpr (D == 3) {
+      q[1] = -q[1];  // the mirror image of the symmetry plane's pass
+      ASSERT_EQ(candidates_of(whole, q), candidates_of(part, q));
+    }
+  }
+  EXPECT_GT(candidates, 10 * sorted.size());  // not vacuous
+  std::size_t neighbours = 0;
+  for (int k = 0; k < 400; ++k) {  // around the particles, above them and outside the domain
+    Vec<D> q;
+    for (int a = 0; a < D; ++a) q[a] = -0.2 + (a == D - 1 ? 2.4 : 1.2) * u(rng);
+    const auto within = [&](const std::vector<std::uint32_t>& c) {
+      std::vector<std::uint32_t> w;
+      for (std::uint32_t j : c)
+        if (norm2(q - sorted[j]) < 0.06 * 0.06) w.push_back(j);
+      return w;
+    };
+    const auto a = within(candidates_of(whole, q));
+    ASSERT_EQ(a, within(candidates_of(part, q)));
+    neighbours += a.size();
+  }
+  EXPECT_GT(neighbours, 100u);  // not vacuous
+}
+
+TEST(CellGrid, CutToOccupiedCellsKeepsOrderAndCandidates2D) { check_cut_grid<2>(1); }
+TEST(CellGrid, CutToOccupiedCellsKeepsOrderAndCandidates3D) { check_cut_grid<3>(2); }
+
 }  // namespace
 }  // namespace damsph

@@ -66,8 +66,10 @@ CellGridShape<D> make_grid_shape(const Vec<D>& lo, const Vec<D>& hi, Real suppor
 /// highest s.coordinate of any particle on that axis). The origin and the
 /// cell size stay s's, so every particle has the same cell coordinates;
 /// and since the linear index orders cells by (z, y, x) whatever the dims,
-/// the sorted order and each particle's candidate rows are the same as
-/// with s (the cut cells are empty). What changes is the memory: no offset
+/// the sorted order and each particle's candidate rows (and its mirror
+/// image's in y = 0) are the same as with s (the cut cells are empty). A
+/// point beyond the cut is clamped into its last cells: more candidates,
+/// the same ones within the support. What changes is the memory: no offset
 /// is kept for the empty cells above the particles, where a domain leaves
 /// room for the water to rise (DualSPHysics' CaseDambreak doubles its
 /// height: half its cells are empty air).
