@@ -276,4 +276,40 @@ TEST(PhysicsTimeIntegration, VerletStepBelowTheSymmetryPlaneContinuesAsTheMirror
   EXPECT_EQ(wall[1], -0.001);
 }
 
+/// The symplectic corrector without r^n: the position it reaches from
+/// r^{n+1/2} is DualSPHysics' r^n + dt (v^n + v^{n+1})/2 (within a rounding
+/// of the position), and the displacement it returns for the exclusions is
+/// the step's, also when the step crosses the symmetry plane (a reflection
+/// is not a move: |r after - r before| would give 6.3 mm here, not 11.2 mm).
+TEST(PhysicsTimeIntegration, SymplecticCorrectorReturnsTheStepsDisplacement) {
+  FpTrapGuard guard;
+  const double dt = 0.01, rho0 = 1000;
+  const Vec3 r0{{0.2, 0.003, 0.1}}, v0{{0.4, -1.0, 0.3}}, f0{{1.0, -3.0, -9.81}}, f_half{{0.8, -2.0, -9.0}};
+  Vec3 r = r0, v = v0;
+  double rho = 1000.2;
+  damsph::symplectic_predictor_step(true, dt, rho0, v0, 1000.2, f0, 0.0, r, v, rho);
+  const Vec3 r_half = r;
+  const double moved2 =
+      damsph::symplectic_corrector_step(true, dt, rho0, true, v0, 1000.2, f_half, 0.0, r, v, rho);
+  // v^{n+1} = v^n + dt f^{n+1/2}; the y component reflected (the step ends below y = 0).
+  const Vec3 v_new{{v0[0] + dt * f_half[0], v0[1] + dt * f_half[1], v0[2] + dt * f_half[2]}};
+  ASSERT_LT(r_half[1] + 0.5 * dt * v_new[1], 0.0);  // not vacuous: the step crosses the plane
+  EXPECT_EQ(v[1], -v_new[1]);
+  double expected2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double dual = r0[a] + dt * (v0[a] + v_new[a]) / 2;  // DualSPHysics' form, from r^n
+    // one rounding of the position more than DualSPHysics' (~1e-16 m here)
+    EXPECT_NEAR(a == 1 ? -r[a] : r[a], dual, 4 * kEps * std::abs(r0[a]) + 1e-17) << a;
+    expected2 += (dt * (v0[a] + v_new[a]) / 2) * (dt * (v0[a] + v_new[a]) / 2);
+  }
+  EXPECT_NEAR(moved2, expected2, 1e-15 * expected2);
+  EXPECT_GT(moved2, 2 * damsph::norm2(r - r0));  // the reflected positions would understate it
+  // A wall particle does not move in the corrector.
+  Vec3 wall = r0, wall_v = Vec3::zero();
+  double wall_rho = 1000;
+  EXPECT_EQ(damsph::symplectic_corrector_step(false, dt, rho0, true, wall_v, 1000.0, f_half, 0.0, wall,
+                                              wall_v, wall_rho),
+            0.0);
+}
+
 }  // namespace

@@ -120,18 +120,22 @@ DAMSPH_HD inline void symplectic_predictor_step(bool fluid, Real dt, Real rho_re
 
 /// The symplectic corrector of one particle; r and rho hold r^{n+1/2} and
 /// rho^{n+1/2} on entry. mirror_y0: the symmetry plane y = 0
-/// (reflect_below_symmetry_plane).
+/// (reflect_below_symmetry_plane). Returns |r^{n+1} - r^n|^2 of the step
+/// (before a reflection, which is not a move), 0 for a wall particle (its
+/// prescribed motion is applied apart): the "moved too far" exclusion.
 template <int D>
-DAMSPH_HD inline void symplectic_corrector_step(bool fluid, Real dt, Real rho_rest, bool mirror_y0,
+DAMSPH_HD inline Real symplectic_corrector_step(bool fluid, Real dt, Real rho_rest, bool mirror_y0,
                                                 const Vec<D>& v0, Real rho_0, const Vec<D>& f,
                                                 Real drho, Vec<D>& r, Vec<D>& v, Real& rho) {
   const Real rho_half = rho;
   if (fluid) {
     symplectic_corrector(dt, v0, rho_0, rho_half, f, drho, r, v, rho);
+    const Real moved2 = symplectic_displacement2(dt, v0, v);
     if (mirror_y0) reflect_below_symmetry_plane<D>(r, v, nullptr);
-  } else {
-    rho = dbc_wall_density(symplectic_density(dt, rho_0, rho_half, drho), rho_rest);
+    return moved2;
   }
+  rho = dbc_wall_density(symplectic_density(dt, rho_0, rho_half, drho), rho_rest);
+  return 0;
 }
 
 /// The Verlet step of one particle (mirror_y0 as in symplectic_corrector_step).

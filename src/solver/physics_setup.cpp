@@ -102,7 +102,7 @@ ParticleArrays<D> make_particle_arrays(InitialParticles&& initial, const SolverS
   }
   std::vector<Point3>().swap(initial.position);
   p.moving = MovingReferences::from(std::move(moving));
-  p.velocity.resize(n);
+  p.velocity.assign(n, Vec<D>::zero());  // unless the case sets them
   for (std::size_t k = 0; k < n && !initial.velocity.empty(); ++k)
     p.velocity[k] = from_point3<D>(initial.velocity[k]);
   std::vector<Point3>().swap(initial.velocity);

@@ -137,13 +137,10 @@ void CpuBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
     using S = typename std::decay_t<decltype(d.sound_speed)>::value_type;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
     for (std::int64_t i = 0; i < n; ++i) {
-      symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0,
-                                p.velocity_old[i], p.density_old[i], vec_cast<Real>(d.acceleration[i]),
-                                Real(d.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
-      // (a wall particle does not move: its prescribed motion is applied apart)
-      d.sound_speed[i] = p.kind[i] == ParticleKind::Fluid
-                             ? static_cast<S>(symplectic_displacement2(dt, p.velocity_old[i], p.velocity[i]))
-                             : S(0);
+      d.sound_speed[i] = static_cast<S>(symplectic_corrector_step(
+          p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.velocity_old[i], p.density_old[i],
+          vec_cast<Real>(d.acceleration[i]), Real(d.density_rate[i]), p.position[i], p.velocity[i],
+          p.density[i]));
     }
   });
 }

@@ -8,10 +8,10 @@
 //   derived      pressure_term, sound_speed (2 x 8)                16
 //   rates        acceleration (8D), density_rate (8)               8D + 8
 //   = 32D + 47 bytes: 143 B in 3D, 111 B in 2D, for either scheme (neither
-//   keeps r^n: time_integration.hpp), 4 B per cell (cells of h: about 0.6 per particle in SPHERIC Test 2 at dp
-//   0.0053), the cub sort's temporary storage, and with moving
-//   boundaries 4 B per id up to the largest moving one plus 24 B per
-//   moving particle.
+//   keeps r^n: time_integration.hpp), 4 B per cell (cells of h: about 0.6
+//   per particle in SPHERIC Test 2 at dp 0.0053), the cub sort's temporary
+//   storage, and with moving boundaries 4 B per id up to the largest moving
+//   one plus 24 B per moving particle.
 // The sort needs no second copy of the fields: the cub keys and values live
 // in pressure_term and sound_speed (recomputed after every sort), each field
 // is gathered into the rates buffer of its size (rates are recomputed too)

@@ -194,13 +194,10 @@ template <int D>
 __global__ void symplectic_corrector_kernel(DeviceParticles<D> p, Real dt, Real rho0, bool mirror_y0) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
-  symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.velocity_old[i],
-                            p.density_old[i], p.acceleration[i], p.density_rate[i], p.position[i],
-                            p.velocity[i], p.density[i]);
-  // (a wall particle does not move: its prescribed motion is applied apart)
-  p.sound_speed[i] = p.kind[i] == ParticleKind::Fluid
-                         ? symplectic_displacement2(dt, p.velocity_old[i], p.velocity[i])
-                         : Real(0);
+  p.sound_speed[i] = symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0,
+                                               p.velocity_old[i], p.density_old[i], p.acceleration[i],
+                                               p.density_rate[i], p.position[i], p.velocity[i],
+                                               p.density[i]);
 }
 
 /// Verlet keeps no r^n: the displacement it needs for the exclusions goes to
