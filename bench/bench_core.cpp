@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "backends/cpu/cpu_backend.hpp"
+#include "backends/cpu/rates_fast.hpp"
 #include "solver/physics_setup.hpp"
 
 namespace damsph {
@@ -52,6 +53,28 @@ void BM_ComputeRates(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(backend.size()));
 }
 BENCHMARK(BM_ComputeRates)->ArgsProduct({{24, 40}, {0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The fast loop (cells of h) with each row filter: argument 1 is 0 scalar,
+/// 1 AVX2, 2 AVX-512 (`RowSimd`); one the CPU lacks is reported skipped.
+/// So an AVX-512 machine measures the AVX2 path too.
+void BM_ComputeRatesRowFilters(benchmark::State& state) {
+  using fast_rates_detail::RowSimd;
+  const auto simd = static_cast<RowSimd>(state.range(1));
+  if (!fast_rates_detail::row_simd_supported(simd)) {
+    state.SkipWithError("this CPU cannot run these row filters");
+    return;
+  }
+  Block b = make_block(static_cast<int>(state.range(0)));
+  CpuBackend<3> backend(b.particles);
+  const PhysicsParams<3> params = make_physics_params<3>(b.settings);
+  backend.sort(make_grid_shape<3>(b.box.lo, b.box.hi, 2 * params.h, 2));
+  fast_rates_detail::set_row_simd(simd);
+  for (auto _ : state) benchmark::DoNotOptimize(backend.compute_rates(params));
+  fast_rates_detail::set_row_simd(fast_rates_detail::best_row_simd());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(backend.size()));
+  state.SetLabel(fast_rates_detail::row_simd_name(simd));
+}
+BENCHMARK(BM_ComputeRatesRowFilters)->ArgsProduct({{24, 40}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Arguments: particles per axis, cells (1: of 2h, 2: of h).
 void BM_SortIntoCells(benchmark::State& state) {
