@@ -269,36 +269,29 @@ void expect_same_row_blocks() {
           // expected: the row's pairs after m0 copies of the first ones
           // (fill_block writes from 0; shift it by m0).
           Block shifted = expected;
-          const auto shift = [&](float* to, const float* from) {
-            for (std::uint32_t k = 0; k < m; ++k) to[m0 + k] = from[k];
+          // Every field of two blocks, with its name.
+          const auto each_field = [](Block& lhs, const Block& rhs, const auto& f) {
+            for (int c = 0; c < D; ++c) {
+              f(lhs.rab[c], rhs.rab[c], "rab");
+              f(lhs.vab[c], rhs.vab[c], "vab");
+            }
+            f(lhs.rho_b, rhs.rho_b, "rho_b");
+            f(lhs.rho_diff, rhs.rho_diff, "rho_diff");
+            f(lhs.rho_sum, rhs.rho_sum, "rho_sum");
+            f(lhs.pressure_sum, rhs.pressure_sum, "pressure_sum");
+            f(lhs.sound_sum, rhs.sound_sum, "sound_sum");
+            f(lhs.fluid, rhs.fluid, "fluid");
           };
-          for (int c = 0; c < D; ++c) {
-            shift(shifted.rab[c], expected.rab[c]);
-            shift(shifted.vab[c], expected.vab[c]);
-          }
-          shift(shifted.rho_b, expected.rho_b);
-          shift(shifted.rho_diff, expected.rho_diff);
-          shift(shifted.rho_sum, expected.rho_sum);
-          shift(shifted.pressure_sum, expected.pressure_sum);
-          shift(shifted.sound_sum, expected.sound_sum);
-          shift(shifted.fluid, expected.fluid);
+          each_field(shifted, expected, [&](float* to, const float* from, const char*) {
+            for (std::uint32_t k = 0; k < m; ++k) to[m0 + k] = from[k];
+          });
           const std::uint32_t mg = to_block(x, side, src, mirrored, support2, b, e, got, m0);
           ASSERT_EQ(mg, m0 + m) << "b " << b << " e " << e;
-          const auto same = [&](const float* want, const float* have, const char* field) {
+          each_field(shifted, got, [&](const float* want, const float* have, const char* field) {
             for (std::uint32_t k = 0; k < m0 + m; ++k)
               ASSERT_EQ(std::memcmp(want + k, have + k, sizeof(float)), 0)
                   << field << " pair " << k << " (b " << b << ", e " << e << "): " << want[k] << " vs " << have[k];
-          };
-          for (int c = 0; c < D; ++c) {
-            same(shifted.rab[c], got.rab[c], "rab");
-            same(shifted.vab[c], got.vab[c], "vab");
-          }
-          same(shifted.rho_b, got.rho_b, "rho_b");
-          same(shifted.rho_diff, got.rho_diff, "rho_diff");
-          same(shifted.rho_sum, got.rho_sum, "rho_sum");
-          same(shifted.pressure_sum, got.pressure_sum, "pressure_sum");
-          same(shifted.sound_sum, got.sound_sum, "sound_sum");
-          same(shifted.fluid, got.fluid, "fluid");
+          });
           kept += m;
         }
   }
