@@ -86,18 +86,21 @@ __attribute__((target("avx512f,avx512vl"))) inline void load_components(const Re
 }
 
 
-// The fluid particles among the n <= 8 particles from kind (bit i: particle
-// i is fluid, i.e. its kind byte is 0), reading none at or past size: the
-// bytes past it read as not fluid. SSE2 only: callable from every target.
-inline unsigned fluid_bits(const ParticleKind* kind, std::uint32_t k, std::uint32_t size, unsigned n) {
+// The kinds of the n <= 8 particles from k, one byte each, as 0xff where the
+// particle is fluid (its kind byte is 0) and 0 elsewhere, reading none at or
+// past size (the bytes past it read as not fluid). SSE2 only: callable from
+// every target.
+inline __m128i fluid_bytes(const ParticleKind* kind, std::uint32_t k, std::uint32_t size, unsigned n) {
   std::uint64_t bytes = ~std::uint64_t(0);
   if (k + n <= size)
     std::memcpy(&bytes, kind + k, n);
   else
     std::memcpy(&bytes, kind + k, size - k);
-  const __m128i v = _mm_cvtsi64_si128(static_cast<long long>(bytes));
-  const unsigned zero_bytes = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())));
-  return zero_bytes & ((1u << n) - 1u);
+  return _mm_cmpeq_epi8(_mm_cvtsi64_si128(static_cast<long long>(bytes)), _mm_setzero_si128());
+}
+// The same as bits (bit i: particle k + i is fluid).
+inline unsigned fluid_bits(const ParticleKind* kind, std::uint32_t k, std::uint32_t size, unsigned n) {
+  return static_cast<unsigned>(_mm_movemask_epi8(fluid_bytes(kind, k, size, n))) & ((1u << n) - 1u);
 }
 
 // filter_row for 8 candidates at a time: the squared distance as filter_row
@@ -258,14 +261,33 @@ DAMSPH_AVX2 inline __m128i live_mask_ps(std::int32_t live) {
   return _mm_cmpgt_epi32(_mm_set1_epi32(live), _mm_setr_epi32(0, 1, 2, 3));
 }
 
-// The candidates' coordinates, their differences from x (the y one with
-// the mirror's sign, as filter_row forms them) and the squared distances.
-template <int D>
+// 4 doubles from p: the first `live` only (0 past them) unless Whole,
+// where all 4 may be read (the candidates past the row's end are masked
+// out by the test afterwards).
+template <bool Whole>
+DAMSPH_AVX2 inline __m256d load4_pd(const Real* p, std::int64_t live) {
+  if constexpr (Whole)
+    return _mm256_loadu_pd(p);
+  else
+    return _mm256_maskload_pd(p, live_mask_pd(live));
+}
+template <bool Whole>
+DAMSPH_AVX2 inline __m256d load4_ps_as_pd(const float* p, std::int64_t live) {
+  if constexpr (Whole)
+    return _mm256_cvtps_pd(_mm_loadu_ps(p));
+  else
+    return _mm256_cvtps_pd(_mm_maskload_ps(p, live_mask_ps(static_cast<std::int32_t>(live < 4 ? live : 4))));
+}
+
+// The 4 candidates' coordinates from k (`live` of them read, all if Whole),
+// their differences from x (the y one with the mirror's sign, as filter_row
+// forms them) and the squared distances.
+template <int D, bool Whole = false>
 DAMSPH_AVX2 inline __m256d distance2_avx2(const __m256d* xa, __m256d sign,
                                          const Real* const* coordinate, std::uint32_t k,
-                                         __m256i live, __m256d* d) {
+                                         std::int64_t live, __m256d* d) {
   for (int c = 0; c < D; ++c) {
-    const __m256d xj = _mm256_maskload_pd(coordinate[c] + k, live);
+    const __m256d xj = load4_pd<Whole>(coordinate[c] + k, live);
     d[c] = (D == 3 && c == 1) ? _mm256_sub_pd(xa[c], _mm256_mul_pd(sign, xj)) : _mm256_sub_pd(xa[c], xj);
   }
   __m256d r2 = _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1]));
@@ -295,7 +317,7 @@ DAMSPH_AVX2 std::uint32_t filter_row_avx2(const Vec<D>& x, const Real* const* co
     const std::uint32_t left = e - k;
     const unsigned live_bits = left >= 4 ? 0xfu : (1u << left) - 1u;
     __m256d d[D];
-    const __m256d r2 = distance2_avx2<D>(xa, sign, coordinate, k, live_mask_pd(left), d);
+    const __m256d r2 = distance2_avx2<D>(xa, sign, coordinate, k, left, d);
     unsigned keep = within_support(r2, limit, live_bits);
     if (fluid_only) keep &= fluid_bits(kind, k, size, 4);
     const __m128i index = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), lane);
@@ -304,24 +326,6 @@ DAMSPH_AVX2 std::uint32_t filter_row_avx2(const Vec<D>& x, const Real* const* co
     m += static_cast<std::uint32_t>(__builtin_popcount(keep));
   }
   return m;
-}
-
-// 4 doubles from p: the first `live` only (0 past them) unless Whole,
-// where all 4 may be read (the candidates past the row's end are masked
-// out by the test afterwards).
-template <bool Whole>
-DAMSPH_AVX2 inline __m256d load4_pd(const Real* p, std::int64_t live) {
-  if constexpr (Whole)
-    return _mm256_loadu_pd(p);
-  else
-    return _mm256_maskload_pd(p, live_mask_pd(live));
-}
-template <bool Whole>
-DAMSPH_AVX2 inline __m256d load4_ps_as_pd(const float* p, std::int64_t live) {
-  if constexpr (Whole)
-    return _mm256_cvtps_pd(_mm_loadu_ps(p));
-  else
-    return _mm256_cvtps_pd(_mm_maskload_ps(p, live_mask_ps(static_cast<std::int32_t>(live < 4 ? live : 4))));
 }
 
 // The velocities of 4 consecutive particles from their own array (D doubles
@@ -390,19 +394,8 @@ struct RowToBlockAvx2 {
   DAMSPH_AVX2 inline std::uint32_t group(std::uint32_t k, std::uint32_t left, std::uint32_t m) const {
     const std::int64_t left_hi = left > 4 ? std::int64_t(left) - 4 : 0;
     __m256d d_lo[D], d_hi[D];
-    for (int c = 0; c < D; ++c) {
-      const bool signed_axis = D == 3 && c == 1;
-      const __m256d lo = load4_pd<Whole>(coordinate[c] + k, left);
-      const __m256d hi = load4_pd<Whole>(coordinate[c] + k + 4, left_hi);
-      d_lo[c] = signed_axis ? _mm256_sub_pd(xa[c], _mm256_mul_pd(sign, lo)) : _mm256_sub_pd(xa[c], lo);
-      d_hi[c] = signed_axis ? _mm256_sub_pd(xa[c], _mm256_mul_pd(sign, hi)) : _mm256_sub_pd(xa[c], hi);
-    }
-    __m256d r2_lo = _mm256_add_pd(_mm256_mul_pd(d_lo[0], d_lo[0]), _mm256_mul_pd(d_lo[1], d_lo[1]));
-    __m256d r2_hi = _mm256_add_pd(_mm256_mul_pd(d_hi[0], d_hi[0]), _mm256_mul_pd(d_hi[1], d_hi[1]));
-    if constexpr (D == 3) {
-      r2_lo = _mm256_add_pd(r2_lo, _mm256_mul_pd(d_lo[2], d_lo[2]));
-      r2_hi = _mm256_add_pd(r2_hi, _mm256_mul_pd(d_hi[2], d_hi[2]));
-    }
+    const __m256d r2_lo = distance2_avx2<D, Whole>(xa, sign, coordinate, k, left, d_lo);
+    const __m256d r2_hi = distance2_avx2<D, Whole>(xa, sign, coordinate, k + 4, left_hi, d_hi);
     const unsigned live = left >= 8 ? 0xffu : (1u << left) - 1u;
     const unsigned keep = (within_support(r2_lo, limit, 0xfu) | (within_support(r2_hi, limit, 0xfu) << 4)) & live;
     if (keep == 0) return m;
@@ -432,16 +425,8 @@ struct RowToBlockAvx2 {
                  _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k + 4, left_hi)));
     append_kept8(sound_sum, m, perm, _mm256_add_pd(c_a, load4_ps_as_pd<Whole>(sound + k, left)),
                  _mm256_add_pd(c_a, load4_ps_as_pd<Whole>(sound + k + 4, left_hi)));
-    // The 8 kinds as 1.0f for fluid (a zero byte), else 0.0f.
-    __m128i kinds;
-    if constexpr (Whole) {
-      kinds = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(kind + k));
-    } else {
-      std::uint64_t bytes = ~std::uint64_t(0);  // past the array: not fluid
-      std::memcpy(&bytes, kind + k, size - k);
-      kinds = _mm_cvtsi64_si128(static_cast<long long>(bytes));
-    }
-    const __m256i is_fluid = _mm256_cvtepi8_epi32(_mm_cmpeq_epi8(kinds, _mm_setzero_si128()));
+    // The 8 kinds as 1.0f for fluid, else 0.0f.
+    const __m256i is_fluid = _mm256_cvtepi8_epi32(fluid_bytes(kind, k, size, 8));
     const __m256 flags = _mm256_and_ps(_mm256_castsi256_ps(is_fluid), _mm256_set1_ps(1.0f));
     _mm256_storeu_ps(fluid + m, _mm256_permutevar8x32_ps(flags, perm));
     return m + static_cast<std::uint32_t>(__builtin_popcount(keep));
