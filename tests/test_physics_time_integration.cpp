@@ -302,6 +302,8 @@ TEST(PhysicsTimeIntegration, SymplecticCorrectorReturnsTheStepsDisplacement) {
     EXPECT_NEAR(a == 1 ? -r[a] : r[a], dual, 4 * kEps * std::abs(r0[a]) + 1e-17) << a;
     expected2 += (dt * (v0[a] + v_new[a]) / 2) * (dt * (v0[a] + v_new[a]) / 2);
   }
+  // The same products and sums as expected2 but for the order of the
+  // halving: a few roundings of 1.1e-16 each.
   EXPECT_NEAR(moved2, expected2, 1e-15 * expected2);
   EXPECT_GT(moved2, 2 * damsph::norm2(r - r0));  // the reflected positions would understate it
   // A wall particle does not move in the corrector.
