@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "neighbors/cell_grid.hpp"
+#include "neighbors/pair_count.hpp"
 
 namespace damsph {
 namespace {
@@ -189,6 +190,65 @@ void check_cut_grid(int reach) {
 
 TEST(CellGrid, CutToOccupiedCellsKeepsOrderAndCandidates2D) { check_cut_grid<2>(1); }
 TEST(CellGrid, CutToOccupiedCellsKeepsOrderAndCandidates3D) { check_cut_grid<3>(2); }
+
+}  // namespace
+}  // namespace damsph
+
+namespace damsph {
+namespace {
+
+// count_pairs against an O(N^2) count of the same rule (fluid a with any b,
+// boundary a with fluid b, 0 < r < support; with the symmetry plane, the
+// images (x, -y, z) of every particle as neighbours too), on random points
+// of both kinds, some on the plane y = 0, one pair exactly coincident (not
+// a pair: r = 0) and one at exactly the support (not a pair: r < support).
+PairCount brute_force_pairs(const std::vector<Point3>& p, const std::vector<ParticleKind>& kind,
+                            double support, bool mirror) {
+  PairCount c;
+  c.particles = static_cast<std::int64_t>(p.size());
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const bool a_fluid = kind[a] == ParticleKind::Fluid;
+    c.fluid += a_fluid;
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (!a_fluid && kind[b] != ParticleKind::Fluid) continue;
+      for (int image = 0; image < (mirror ? 2 : 1); ++image) {
+        const double sign = image ? -1 : 1;
+        const double d0 = p[a][0] - p[b][0], d1 = p[a][1] - sign * p[b][1], d2 = p[a][2] - p[b][2];
+        const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+        if (r2 < support * support && r2 != 0) ++(a_fluid ? c.fluid_pairs : c.boundary_pairs);
+      }
+    }
+  }
+  return c;
+}
+
+void check_pair_count(bool mirror, bool plane) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::size_t n = 2500;
+  const double support = 0.08;
+  std::vector<Point3> p(n);
+  std::vector<ParticleKind> kind(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p[i] = {u(rng) * 0.5, plane ? 0.25 : u(rng) * u(rng) * 0.4, u(rng) * 0.3};
+    if (i % 7 == 0 && !plane) p[i][1] = 0;  // on the symmetry plane: its own image is at r = 0
+    kind[i] = i % 3 == 0 ? ParticleKind::FixedBound : ParticleKind::Fluid;
+  }
+  p[1] = p[0];                                    // coincident: no pair
+  p[3] = {p[2][0] + support, p[2][1], p[2][2]};   // at exactly the support: no pair
+  const PairCount expected = brute_force_pairs(p, kind, support, mirror);
+  const PairCount got = count_pairs(p, kind, support, mirror);
+  EXPECT_EQ(got.particles, expected.particles);
+  EXPECT_EQ(got.fluid, expected.fluid);
+  EXPECT_EQ(got.fluid_pairs, expected.fluid_pairs);
+  EXPECT_EQ(got.boundary_pairs, expected.boundary_pairs);
+  EXPECT_GT(expected.boundary_pairs, 0);
+  EXPECT_GT(expected.fluid_pairs, 10 * static_cast<std::int64_t>(n));
+}
+
+TEST(PairCount, MatchesBruteForce) { check_pair_count(false, false); }
+TEST(PairCount, MatchesBruteForceWithSymmetryPlane) { check_pair_count(true, false); }
+TEST(PairCount, MatchesBruteForceInAPlane) { check_pair_count(false, true); }
 
 }  // namespace
 }  // namespace damsph

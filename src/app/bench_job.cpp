@@ -22,6 +22,7 @@
 #include "case/case_reader.hpp"
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
+#include "neighbors/pair_count.hpp"
 #include "solver/physics_setup.hpp"
 #include "solver/simulation.hpp"
 
@@ -106,6 +107,9 @@ int bench_job(const BenchOptions& o) {
       InitialParticles initial = build_particles(spec);
       SolverSettings settings = resolve_settings(spec, initial);
       const std::size_t particle_count = initial.size();
+      // The pair loop's work at t = 0 (the window moves little water).
+      const PairCount pairs = count_pairs(initial.position, initial.kind, 2 * settings.h,
+                                          settings.symmetry && settings.dimension == 3);
       settings.cell_reach = o.cells == "h" ? 2 : (o.cells == "2h" ? 1 : 0);
       settings.pair_precision = o.precision == "double" ? 1 : 2;
       std::vector<BenchRun> runs;
@@ -133,6 +137,19 @@ int bench_job(const BenchOptions& o) {
                  per_step * r.phases.forces, ns * r.phases.forces,
                  per_step * r.phases.integration, ns * r.phases.integration, per_step * other,
                  ns * other, r.cell_reach == 2 ? "h" : "2h", o.precision);
+      // A symplectic step evaluates the forces twice (predictor, corrector).
+      const int evaluations = settings.step_algorithm == StepAlgorithm::Symplectic ? 2 : 1;
+      const double pair_evaluations = static_cast<double>(pairs.total()) * evaluations *
+                                      static_cast<double>(std::max<std::int64_t>(r.steps, 1));
+      fmt::print("          work at t = 0: {} fluid particles ({:.1f} %), {:.1f} pairs per particle "
+                 "({:.1f} per fluid particle, {:.1f} per boundary particle); forces {:.2f} ns per pair "
+                 "({} evaluation(s) of the forces per step)\n",
+                 pairs.fluid, 100.0 * static_cast<double>(pairs.fluid) / static_cast<double>(particle_count),
+                 static_cast<double>(pairs.total()) / static_cast<double>(particle_count),
+                 static_cast<double>(pairs.fluid_pairs) / static_cast<double>(std::max<std::int64_t>(pairs.fluid, 1)),
+                 static_cast<double>(pairs.boundary_pairs) /
+                     static_cast<double>(std::max<std::int64_t>(pairs.particles - pairs.fluid, 1)),
+                 1e9 * r.phases.forces / pair_evaluations, evaluations);
       if (runs.size() > 1)
         fmt::print("          runs: wall min {:.2f} s, median {:.2f} s, max {:.2f} s\n",
                    runs.front().wall, r.wall, runs.back().wall);
