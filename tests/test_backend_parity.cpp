@@ -6,8 +6,9 @@
 // - cpu (two threads): must be identical bit for bit (the CPU backend is
 //   deterministic for any thread count: gather form, fixed neighbour order,
 //   min/max reductions only).
-// - cuda: the same arithmetic in the same order (the cases' default mixed
-//   pair precision on both: double state and differences, float pair terms,
+// - cuda: the same arithmetic in the same order (the same pair precision on
+//   both, the cases' default mixed one, and double for the 2D case once:
+//   double state and differences, float (or double) pair terms,
 //   whose +, *, / and sqrt are IEEE-rounded on both; nvcc --fmad=false so no
 //   a*b+c is contracted; neighbours in the CPU's cell order, sums in double
 //   in list order), except the libm: CUDA's pow() is within 2 ulp (CUDA C
@@ -206,6 +207,15 @@ class BackendParity : public ::testing::TestWithParam<std::string> {};
 TEST_P(BackendParity, DamBreak2DSymplectic) {
   check_parity<2>(GetParam(), testing_support::load_case(testing_support::source_path("cases/dambreak-2d.xml")),
                   300);
+}
+
+// The same with double pair terms (--precision double): on the GPU, the
+// derived fields in double, the other layout of its memory (derived_layout.hpp).
+TEST_P(BackendParity, DamBreak2DSymplecticDoublePairs) {
+  LoadedCase c = testing_support::load_case(testing_support::source_path("cases/dambreak-2d.xml"));
+  ASSERT_EQ(c.settings.pair_precision, 2);  // the case's default: mixed
+  c.settings.pair_precision = 1;
+  check_parity<2>(GetParam(), c, 300);
 }
 
 TEST_P(BackendParity, DamBreak3DVerletWithLiftingGate) {

@@ -1,21 +1,26 @@
 // The CUDA backend (see cuda_backend.hpp): device memory, the cell sort and
 // the launches of the loops of device_kernels.cuh.
 //
-// Device memory per particle (N particles, doubles; docs/performance.md):
+// Device memory per particle (docs/performance.md), the state in double and
+// the derived fields in the run's pair scalar S (4 B in mixed precision,
+// the default; 8 B in double), as the CPU keeps them:
 //   state        position, velocity (2 x 8D), density (8)          16D + 8
 //   previous     velocity_old (8D), density_old (8)                8D + 8
 //   labels       id (4), mk (2), kind (1)                          7
-//   derived      pressure_term, sound_speed (2 x 8)                16
-//   rates        acceleration (8D), density_rate (8)               8D + 8
-//   = 32D + 47 bytes: 143 B in 3D, 111 B in 2D, for either scheme (neither
-//   keeps r^n: time_integration.hpp), 4 B per cell (cells of h: about 0.6
-//   per particle in SPHERIC Test 2 at dp 0.0053), the cub sort's temporary
-//   storage, and with moving boundaries 4 B per id up to the largest moving
-//   one plus 24 B per moving particle.
-// The sort needs no second copy of the fields: the cub keys and values live
-// in pressure_term and sound_speed (recomputed after every sort), each field
-// is gathered into the rates buffer of its size (rates are recomputed too)
-// and the buffers swapped; id, mk and kind are gathered through pressure_term.
+//   derived      acceleration (D S), density_rate, sound_speed,
+//                pressure_term (3 S), in the blocks spare (8D) and
+//                extra (the rest, at least 4: derived_layout.hpp)  max(8D + 4, (D + 3) S)
+//   = 123 B in 3D and 91 B in 2D in mixed precision, 143 B and 111 B in
+//   double, for either scheme (neither keeps r^n: time_integration.hpp),
+//   plus 4 B per cell (cells of h: about 0.6 per particle in SPHERIC Test 2
+//   at dp 0.0053), the cub sort's temporary storage, and with moving
+//   boundaries 4 B per id up to the largest moving one plus 24 B per moving
+//   particle.
+// The sort needs no second copy of the fields: the derived fields are
+// recomputed after every sort, so their blocks are its scratch. The cub
+// keys and the alternate values live in spare, the order in extra; each
+// vector field is gathered into spare and the buffers swapped, each other
+// field gathered through spare and copied back.
 #include "backends/cuda/cuda_backend.hpp"
 
 #include <algorithm>
@@ -23,6 +28,7 @@
 #include <cub/device/device_radix_sort.cuh>
 #include <utility>
 
+#include "backends/cuda/derived_layout.hpp"
 #include "backends/cuda/device_buffer.cuh"
 #include "backends/cuda/device_kernels.cuh"
 
@@ -54,8 +60,9 @@ template <int D>
 class CudaBackend final : public Backend<D> {
  public:
   explicit CudaBackend(ParticleArrays<D> particles) : host_(std::move(particles)) {
-    // The host copy holds the device's rates, which are double.
-    host_.template use_derived<Real>();
+    // The host copy holds the device's rates, in the device's scalar
+    // (float until a rates evaluation in double says otherwise).
+    host_.template use_derived<float>();
     host_.resize(host_.size());
     DAMSPH_CUDA_CHECK(cudaMalloc(reinterpret_cast<void**>(&summary_), sizeof(cuda::DeviceSummary)));
     DAMSPH_CUDA_CHECK(cudaMalloc(reinterpret_cast<void**>(&flagged_), sizeof(unsigned int)));
@@ -86,7 +93,20 @@ class CudaBackend final : public Backend<D> {
  private:
   void upload_all();
   void allocate(std::size_t capacity);
-  cuda::DeviceParticles<D> view();
+  /// The derived fields in S from now on (the layout, and extra's size).
+  void use_scalar(std::size_t scalar_bytes);
+  template <class S>
+  S* derived_field(const cuda::DerivedSlot& slot) const;
+  template <class S>
+  cuda::DeviceParticles<D, S> view();
+  /// f(S{}) for the derived fields' scalar S.
+  template <class F>
+  void with_scalar(F&& f) {
+    if (scalar_bytes_ == sizeof(float))
+      f(float{});
+    else
+      f(Real{});
+  }
   template <class Kernel>
   RateSummary rates_with(const PhysicsParams<D>& params, const Kernel& kernel);
   template <class T>
@@ -96,8 +116,14 @@ class CudaBackend final : public Backend<D> {
 
   ParticleArrays<D> host_;
   std::size_t n_ = 0, capacity_ = 0;
-  DeviceBuffer<Vec<D>> position_, velocity_, velocity_old_, acceleration_;
-  DeviceBuffer<Real> density_, density_old_, pressure_term_, sound_speed_, density_rate_;
+  DeviceBuffer<Vec<D>> position_, velocity_, velocity_old_;
+  DeviceBuffer<Real> density_, density_old_;
+  // The derived fields and the sort's scratch (derived_layout.hpp): spare
+  // takes turns with the vector fields in the sort.
+  DeviceBuffer<Vec<D>> spare_;
+  DeviceBuffer<unsigned char> extra_;
+  std::size_t scalar_bytes_ = sizeof(float);
+  cuda::DerivedLayout layout_ = cuda::derived_layout(D, sizeof(float));
   DeviceBuffer<std::uint32_t> id_;
   DeviceBuffer<std::uint16_t> mk_;
   DeviceBuffer<ParticleKind> kind_;
@@ -120,13 +146,29 @@ template <int D>
 void CudaBackend<D>::allocate(std::size_t capacity) {
   if (capacity > 0xFFFFFFFFull) throw std::runtime_error("the CUDA backend holds at most 2^32 - 1 particles");
   capacity_ = capacity;
-  for (auto* b : {&position_, &velocity_, &velocity_old_, &acceleration_}) b->allocate(capacity);
-  for (auto* b : {&density_, &density_old_, &pressure_term_, &sound_speed_, &density_rate_})
-    b->allocate(capacity);
+  for (auto* b : {&position_, &velocity_, &velocity_old_, &spare_}) b->allocate(capacity);
+  for (auto* b : {&density_, &density_old_}) b->allocate(capacity);
+  extra_.allocate(layout_.extra_bytes * capacity);
   id_.allocate(capacity);
   mk_.allocate(capacity);
   kind_.allocate(capacity);
   partials_.allocate(std::max<std::size_t>(1, blocks_for(capacity, cuda::kRatesBlock)));
+}
+
+template <int D>
+void CudaBackend<D>::use_scalar(std::size_t scalar_bytes) {
+  if (scalar_bytes == scalar_bytes_) return;
+  scalar_bytes_ = scalar_bytes;
+  layout_ = cuda::derived_layout(D, scalar_bytes);
+  // The derived fields are about to be recomputed: extra's contents go.
+  if (capacity_ > 0) extra_.allocate(layout_.extra_bytes * capacity_);
+}
+
+template <int D>
+template <class S>
+S* CudaBackend<D>::derived_field(const cuda::DerivedSlot& slot) const {
+  auto* block = slot.block == 0 ? reinterpret_cast<unsigned char*>(spare_.data()) : extra_.data();
+  return reinterpret_cast<S*>(block + slot.offset * capacity_);
 }
 
 template <int D>
@@ -175,20 +217,30 @@ void CudaBackend<D>::sync_to_host() {
   id_.download(h.id.data(), n_);
   mk_.download(h.mk.data(), n_);
   kind_.download(h.kind.data(), n_);
-  // The host keeps the device's rates in double (the device's own precision).
-  DerivedFields<D, Real>& d = h.template derived<Real>();
-  acceleration_.download(d.acceleration.data(), n_);
-  density_rate_.download(d.density_rate.data(), n_);
+  // The host keeps the device's rates in the device's scalar.
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    DerivedFields<D, S>& d = h.template use_derived<S>();
+    if (n_ == 0) return;
+    DAMSPH_CUDA_CHECK(cudaMemcpy(d.acceleration.data(), derived_field<Vec<D, S>>(layout_.acceleration),
+                                 n_ * sizeof(Vec<D, S>), cudaMemcpyDeviceToHost));
+    DAMSPH_CUDA_CHECK(cudaMemcpy(d.density_rate.data(), derived_field<S>(layout_.density_rate),
+                                 n_ * sizeof(S), cudaMemcpyDeviceToHost));
+  });
 }
 
 template <int D>
-cuda::DeviceParticles<D> CudaBackend<D>::view() {
-  return cuda::DeviceParticles<D>{position_.data(), velocity_.data(), density_.data(),
-                                  velocity_old_.data(), density_old_.data(),
-                                  id_.data(), mk_.data(), kind_.data(), pressure_term_.data(),
-                                  sound_speed_.data(), acceleration_.data(), density_rate_.data(),
-                                  moving_slot_by_id_.data(), moving_reference_.data(),
-                                  static_cast<std::uint32_t>(n_)};
+template <class S>
+cuda::DeviceParticles<D, S> CudaBackend<D>::view() {
+  return cuda::DeviceParticles<D, S>{position_.data(), velocity_.data(), density_.data(),
+                                     velocity_old_.data(), density_old_.data(),
+                                     id_.data(), mk_.data(), kind_.data(),
+                                     derived_field<S>(layout_.pressure_term),
+                                     derived_field<S>(layout_.sound_speed),
+                                     derived_field<Vec<D, S>>(layout_.acceleration),
+                                     derived_field<S>(layout_.density_rate),
+                                     moving_slot_by_id_.data(), moving_reference_.data(),
+                                     static_cast<std::uint32_t>(n_)};
 }
 
 template <int D>
@@ -219,11 +271,12 @@ void CudaBackend<D>::sort(const CellGridShape<D>& shape) {
   if (cell_begin_.size() < static_cast<std::size_t>(cells) + 1)
     cell_begin_.allocate(static_cast<std::size_t>(cells) + 1);
   const auto n = static_cast<std::uint32_t>(n_);
-  // Keys and values, double-buffered, in pressure_term and sound_speed
-  // (2 x 4 bytes in each 8-byte slot).
-  auto* keys0 = reinterpret_cast<std::uint32_t*>(pressure_term_.data());
-  auto* values0 = reinterpret_cast<std::uint32_t*>(sound_speed_.data());
-  cub::DoubleBuffer<std::uint32_t> keys(keys0, keys0 + n_), values(values0, values0 + n_);
+  // The keys (double-buffered) and the alternate order in spare, the order
+  // in extra, which the gathers through spare leave alone.
+  static_assert(cuda::DerivedLayout::kSortSpareBytes <= 8 * D, "the sort's keys fit in spare");
+  auto* spare = reinterpret_cast<std::uint32_t*>(spare_.data());
+  auto* order = reinterpret_cast<std::uint32_t*>(extra_.data());
+  cub::DoubleBuffer<std::uint32_t> keys(spare, spare + capacity_), values(order, spare + 2 * capacity_);
   if (n > 0) {
     cuda::cell_keys_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(position_.data(), n, shape,
                                                                             keys.Current(), values.Current());
@@ -243,14 +296,18 @@ void CudaBackend<D>::sort(const CellGridShape<D>& shape) {
       keys.Current(), n, cell_total, cell_begin_.data());
   DAMSPH_CUDA_LAUNCHED("cell_begin_kernel");
   if (n > 0) {
-    const std::uint32_t* order = values.Current();
-    permute(position_, acceleration_, order);
-    permute(velocity_, acceleration_, order);
-    permute(velocity_old_, acceleration_, order);
-    permute(density_, density_rate_, order);
-    permute(density_old_, density_rate_, order);
-    // The keys are spent: pressure_term is the scratch of the small fields.
-    void* scratch = pressure_term_.data();
+    // The order where the gathers do not write (the keys are spent once
+    // cell_begin_kernel, enqueued before, has read them).
+    if (values.Current() != order)
+      DAMSPH_CUDA_CHECK(cudaMemcpyAsync(order, values.Current(), n_ * sizeof(std::uint32_t),
+                                        cudaMemcpyDeviceToDevice));
+    permute(position_, spare_, order);
+    permute(velocity_, spare_, order);
+    permute(velocity_old_, spare_, order);
+    // (spare is now the old velocity_old's memory.)
+    void* scratch = spare_.data();
+    permute_through(density_, scratch, order);
+    permute_through(density_old_, scratch, order);
     permute_through(id_, scratch, order);
     permute_through(mk_, scratch, order);
     permute_through(kind_, scratch, order);
@@ -264,7 +321,9 @@ RateSummary CudaBackend<D>::rates_with(const PhysicsParams<D>& params, const Ker
   RateSummary s;
   if (n_ == 0) return s;
   if (!sorted_) throw std::logic_error("CudaBackend::compute_rates before sort()");
-  const cuda::DeviceParticles<D> p = view();
+  using S = typename Kernel::Scalar;
+  use_scalar(sizeof(S));
+  const cuda::DeviceParticles<D, S> p = view<S>();
   cuda::eos_kernel<D, typename Kernel::Scalar><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(p, params.eos);
   DAMSPH_CUDA_LAUNCHED("eos_kernel");
   const unsigned int blocks = blocks_for(n_, cuda::kRatesBlock);
@@ -298,22 +357,33 @@ RateSummary CudaBackend<D>::compute_rates(const PhysicsParams<D>& params) {
 template <int D>
 void CudaBackend<D>::symplectic_predictor(Real dt, Real rho0) {
   if (n_ == 0) return;
-  cuda::symplectic_predictor_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), dt, rho0);
-  DAMSPH_CUDA_LAUNCHED("symplectic_predictor_kernel");
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    cuda::symplectic_predictor_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view<S>(), dt, rho0);
+    DAMSPH_CUDA_LAUNCHED("symplectic_predictor_kernel");
+  });
 }
 
 template <int D>
 void CudaBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
   if (n_ == 0) return;
-  cuda::symplectic_corrector_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), dt, rho0, mirror_y0);
-  DAMSPH_CUDA_LAUNCHED("symplectic_corrector_kernel");
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    cuda::symplectic_corrector_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view<S>(), dt, rho0,
+                                                                                          mirror_y0);
+    DAMSPH_CUDA_LAUNCHED("symplectic_corrector_kernel");
+  });
 }
 
 template <int D>
 void CudaBackend<D>::verlet_step(Real dt, bool euler, Real rho0, bool mirror_y0) {
   if (n_ == 0) return;
-  cuda::verlet_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), dt, euler, rho0, mirror_y0);
-  DAMSPH_CUDA_LAUNCHED("verlet_kernel");
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    cuda::verlet_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view<S>(), dt, euler, rho0,
+                                                                            mirror_y0);
+    DAMSPH_CUDA_LAUNCHED("verlet_kernel");
+  });
 }
 
 template <int D>
@@ -325,9 +395,12 @@ void CudaBackend<D>::move_boundaries(const std::vector<BodyMotionState>& bodies,
   if (slot_of_mk_.size() < slot_of_mk.size()) slot_of_mk_.allocate(slot_of_mk.size());
   bodies_.upload(bodies.data(), bodies.size());
   slot_of_mk_.upload(slot_of_mk.data(), slot_of_mk.size());
-  cuda::move_boundaries_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), bodies_.data(),
-                                                                                slot_of_mk_.data());
-  DAMSPH_CUDA_LAUNCHED("move_boundaries_kernel");
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    cuda::move_boundaries_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(
+        view<S>(), bodies_.data(), slot_of_mk_.data());
+    DAMSPH_CUDA_LAUNCHED("move_boundaries_kernel");
+  });
 }
 
 template <int D>
@@ -336,11 +409,16 @@ void CudaBackend<D>::flag_exclusions(const ExclusionLimits<D>& limits, std::vect
   index.clear();
   reason.clear();
   if (n_ == 0) return;
-  // One byte per particle in pressure_term (recomputed at the next rates).
-  auto* flags = reinterpret_cast<std::uint8_t*>(pressure_term_.data());
+  // One byte per particle in pressure_term (recomputed at the next rates;
+  // the displacements the test reads are in sound_speed).
+  auto* flags = reinterpret_cast<std::uint8_t*>(derived_field<unsigned char>(layout_.pressure_term));
   DAMSPH_CUDA_CHECK(cudaMemsetAsync(flagged_, 0, sizeof(unsigned int)));
-  cuda::flag_exclusions_kernel<D><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view(), limits, flags, flagged_);
-  DAMSPH_CUDA_LAUNCHED("flag_exclusions_kernel");
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    cuda::flag_exclusions_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(view<S>(), limits, flags,
+                                                                                     flagged_);
+    DAMSPH_CUDA_LAUNCHED("flag_exclusions_kernel");
+  });
   unsigned int flagged = 0;
   DAMSPH_CUDA_CHECK(cudaMemcpy(&flagged, flagged_, sizeof flagged, cudaMemcpyDeviceToHost));
   if (flagged == 0) return;  // the usual case: 4 bytes copied back

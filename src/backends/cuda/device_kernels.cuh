@@ -28,8 +28,10 @@ struct Point3Raw {
 };
 static_assert(sizeof(Point3Raw) == sizeof(Point3), "Point3 must be three packed doubles");
 
-/// The device arrays, by value into every kernel (trivially copyable).
-template <int D>
+/// The device arrays, by value into every kernel (trivially copyable); the
+/// derived fields in S, the run's pair scalar, as the CPU stores them
+/// (ParticleArrays' DerivedFields: float in mixed precision).
+template <int D, class S>
 struct DeviceParticles {
   Vec<D>* position;
   Vec<D>* velocity;
@@ -39,10 +41,10 @@ struct DeviceParticles {
   std::uint32_t* id;
   std::uint16_t* mk;
   ParticleKind* kind;
-  Real* pressure_term;  // P / rho^2
-  Real* sound_speed;    // c(rho); after an integration: |r^{n+1} - r^n|^2
-  Vec<D>* acceleration;
-  Real* density_rate;
+  S* pressure_term;  // P / rho^2
+  S* sound_speed;    // c(rho); after an integration: |r^{n+1} - r^n|^2
+  Vec<D, S>* acceleration;
+  S* density_rate;
   const int* moving_slot_by_id;         // index into moving_reference, or -1; nullptr without motion
   const Point3Raw* moving_reference;    // reference positions of the moving boundary particles
   std::uint32_t n;
@@ -108,37 +110,30 @@ __global__ void gather_kernel(const T* in, T* out, const std::uint32_t* order, s
 
 // ---- rates --------------------------------------------------------------
 
-/// The device keeps its derived fields in double; they are rounded through
-/// S, the scalar in which the CPU stores them (float in mixed precision,
-/// ParticleArrays' DerivedFields), so that both compute with the same values.
-template <class S>
-__device__ inline Real as_stored(Real x) {
-  return static_cast<Real>(static_cast<S>(x));
-}
-
+/// The equation of state in double, stored in S (the CPU fast loop's).
 template <int D, class S>
-__global__ void eos_kernel(DeviceParticles<D> p, TaitEos eos) {
+__global__ void eos_kernel(DeviceParticles<D, S> p, TaitEos eos) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
   const Real rho = p.density[i];
-  const Real pressure = eos.pressure(rho);
-  p.sound_speed[i] = as_stored<S>(eos.sound_speed(rho));
-  p.pressure_term[i] = as_stored<S>(pressure / (rho * rho));
+  p.sound_speed[i] = static_cast<S>(eos.sound_speed(rho));
+  p.pressure_term[i] = static_cast<S>(eos.pressure(rho) / (rho * rho));
 }
 
 /// The rates of particle i (backends/particle_rates.hpp, the body of the
 /// CPU's loop too) and its share of the reductions. The device keeps no
 /// pressure array: the pair terms read P / rho^2 only.
 template <int D, class Kernel>
-__device__ DeviceSummary particle_summary(const DeviceParticles<D>& p, const CellGridShape<D>& shape,
+__device__ DeviceSummary particle_summary(const DeviceParticles<D, typename Kernel::Scalar>& p,
+                                          const CellGridShape<D>& shape,
                                           const std::uint32_t* begin, const PhysicsParams<D>& params,
                                           const PairConstants<D, typename Kernel::Scalar>& pair,
                                           const Kernel& kernel, std::uint32_t i) {
-  const RatesInput<D> in{p.position, p.velocity, p.density, p.sound_speed, p.pressure_term, p.kind};
-  const ParticleRates<D> r = particle_rates(in, shape, begin, params, pair, kernel, i);
   using S = typename Kernel::Scalar;  // the CPU's storage of the rates
-  for (int a = 0; a < D; ++a) p.acceleration[i][a] = as_stored<S>(r.acceleration[a]);
-  p.density_rate[i] = as_stored<S>(r.density_rate);
+  const RatesInput<D, S> in{p.position, p.velocity, p.density, p.sound_speed, p.pressure_term, p.kind};
+  const ParticleRates<D> r = particle_rates(in, shape, begin, params, pair, kernel, i);
+  p.acceleration[i] = vec_cast<S>(r.acceleration);
+  p.density_rate[i] = static_cast<S>(r.density_rate);
   DeviceSummary s = empty_summary();
   if (!(isfinite(r.acceleration_norm) && isfinite(r.density_rate))) s.non_finite = i;
   if (r.acceleration_norm > s.max_acceleration) s.max_acceleration = r.acceleration_norm;
@@ -152,7 +147,7 @@ constexpr int kBlock = 256;
 
 template <int D, class Kernel>
 __global__ void __launch_bounds__(kRatesBlock)
-    rates_kernel(DeviceParticles<D> p, CellGridShape<D> shape, const std::uint32_t* begin,
+    rates_kernel(DeviceParticles<D, typename Kernel::Scalar> p, CellGridShape<D> shape, const std::uint32_t* begin,
                  PhysicsParams<D> params, PairConstants<D, typename Kernel::Scalar> pair,
                  Kernel kernel, DeviceSummary* partials) {
   using Reduce = cub::BlockReduce<DeviceSummary, kRatesBlock>;
@@ -177,46 +172,48 @@ __global__ void __launch_bounds__(kBlock)
 
 // ---- integration (the CPU backend's loops) --------------------------------
 
-template <int D>
-__global__ void symplectic_predictor_kernel(DeviceParticles<D> p, Real dt, Real rho0) {
+// The rates are read as doubles (a float converts exactly), as on the CPU.
+
+template <int D, class S>
+__global__ void symplectic_predictor_kernel(DeviceParticles<D, S> p, Real dt, Real rho0) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
   p.velocity_old[i] = p.velocity[i];
   p.density_old[i] = p.density[i];
   symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.velocity_old[i],
-                            p.density_old[i], p.acceleration[i], p.density_rate[i], p.position[i],
-                            p.velocity[i], p.density[i]);
+                            p.density_old[i], vec_cast<Real>(p.acceleration[i]),
+                            Real(p.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
 }
 
-/// Also leaves |r^{n+1} - r^n|^2 in sound_speed (free until the next rates)
-/// for the "moved too far" exclusion.
-template <int D>
-__global__ void symplectic_corrector_kernel(DeviceParticles<D> p, Real dt, Real rho0, bool mirror_y0) {
+/// Also leaves |r^{n+1} - r^n|^2 in sound_speed (free until the next rates;
+/// in S, as the CPU keeps it) for the "moved too far" exclusion.
+template <int D, class S>
+__global__ void symplectic_corrector_kernel(DeviceParticles<D, S> p, Real dt, Real rho0, bool mirror_y0) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
-  p.sound_speed[i] = symplectic_corrector_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0,
-                                               p.velocity_old[i], p.density_old[i], p.acceleration[i],
-                                               p.density_rate[i], p.position[i], p.velocity[i],
-                                               p.density[i]);
+  p.sound_speed[i] = static_cast<S>(symplectic_corrector_step(
+      p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.velocity_old[i], p.density_old[i],
+      vec_cast<Real>(p.acceleration[i]), Real(p.density_rate[i]), p.position[i], p.velocity[i],
+      p.density[i]));
 }
 
 /// Verlet keeps no r^n: the displacement it needs for the exclusions goes to
 /// sound_speed, as in the corrector.
-template <int D>
-__global__ void verlet_kernel(DeviceParticles<D> p, Real dt, bool euler, Real rho0, bool mirror_y0) {
+template <int D, class S>
+__global__ void verlet_kernel(DeviceParticles<D, S> p, Real dt, bool euler, Real rho0, bool mirror_y0) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
   const Vec<D> before = p.position[i];
   verlet_step_particle(p.kind[i] == ParticleKind::Fluid, dt, euler, rho0, mirror_y0, p.position[i],
                        p.velocity[i], p.velocity_old[i], p.density[i], p.density_old[i],
-                       p.acceleration[i], p.density_rate[i]);
-  p.sound_speed[i] = norm2(p.position[i] - before);
+                       vec_cast<Real>(p.acceleration[i]), Real(p.density_rate[i]));
+  p.sound_speed[i] = static_cast<S>(norm2(p.position[i] - before));
 }
 
 // ---- moving boundaries and exclusions -------------------------------------
 
-template <int D>
-__global__ void move_boundaries_kernel(DeviceParticles<D> p, const BodyMotionState* bodies,
+template <int D, class S>
+__global__ void move_boundaries_kernel(DeviceParticles<D, S> p, const BodyMotionState* bodies,
                                        const int* slot_of_mk) {
   const std::uint32_t i = thread_index();
   if (i >= p.n || p.kind[i] != ParticleKind::MovingBound) return;
@@ -240,8 +237,8 @@ __global__ void move_boundaries_kernel(DeviceParticles<D> p, const BodyMotionSta
 
 /// The CPU's flag_exclusions test of particle i; the displacement comes from
 /// the last integration (sound_speed).
-template <int D>
-__global__ void flag_exclusions_kernel(DeviceParticles<D> p, ExclusionLimits<D> limits,
+template <int D, class S>
+__global__ void flag_exclusions_kernel(DeviceParticles<D, S> p, ExclusionLimits<D> limits,
                                        std::uint8_t* reason, unsigned int* flagged) {
   const std::uint32_t i = thread_index();
   if (i >= p.n) return;
@@ -259,7 +256,7 @@ __global__ void flag_exclusions_kernel(DeviceParticles<D> p, ExclusionLimits<D> 
       if (why == ExclusionReason::None &&
           (p.density[i] < limits.density_min || p.density[i] > limits.density_max))
         why = ExclusionReason::DensityOutOfRange;
-      if (why == ExclusionReason::None && p.sound_speed[i] > max_move2) why = ExclusionReason::TooFast;
+      if (why == ExclusionReason::None && Real(p.sound_speed[i]) > max_move2) why = ExclusionReason::TooFast;
     }
   }
   reason[i] = static_cast<std::uint8_t>(why);
