@@ -18,6 +18,12 @@
 # Everything it prints goes to $GPU_CHECK_LOG (default gpu-check.log) as well.
 # SKIP_BUILD=1 reuses an earlier build in BUILD_DIR (a rerun after a fix to
 # this script only). On one H100: build 3-5 min, checks 3-4 min.
+# GPU_BUNDLE=DIR: no build; the programs of DIR/bundle.tar.xz (made on a
+# Debian 12 machine by scripts/gpu-bundle.sh, with every library they load)
+# are unpacked and checked instead: for a GPU machine without damsph's
+# Debian packages (the device machines lent to this project have none, and
+# no network). The tree must be the one the bundle was made from (its
+# cases; the bundle's commit is printed).
 set -euo pipefail
 BUILD=${1:-build/gpu}
 LOG=${GPU_CHECK_LOG:-gpu-check.log}
@@ -29,7 +35,27 @@ step "device"
 nvidia-smi --query-gpu=name,memory.total,driver_version,compute_cap --format=csv || true
 export PATH=/usr/local/cuda/bin:$PATH
 
-if [ "${SKIP_BUILD:-0}" != 1 ]; then
+if [ -n "${GPU_BUNDLE:-}" ]; then
+step "unpack $GPU_BUNDLE/bundle.tar.xz (no build)"
+UNPACKED=$(mktemp -d)
+if command -v xz > /dev/null; then
+  xz -dc "$GPU_BUNDLE/bundle.tar.xz" | tar -C "$UNPACKED" -xf -
+else  # an image without xz-utils: Python's lzma
+  python3 -c 'import lzma, shutil, sys; shutil.copyfileobj(lzma.open(sys.argv[1]), sys.stdout.buffer)' \
+    "$GPU_BUNDLE/bundle.tar.xz" | tar -C "$UNPACKED" -xf -
+fi
+echo "bundle of commit $(cat "$UNPACKED/bundle/COMMIT"), glibc $(cat "$UNPACKED/bundle/glibc/VERSION");" \
+  "this tree: $(git rev-parse HEAD 2>/dev/null || echo 'not a git checkout'); this machine: $(getconf GNU_LIBC_VERSION 2>/dev/null || echo '?')"
+DAMSPH=("$UNPACKED/bundle/run" damsph)
+TESTS=("$UNPACKED/bundle/run" damsph_tests)
+# The tests read the cases of this tree and start damsph through the bundle.
+export DAMSPH_TEST_SOURCE_DIR=$PWD DAMSPH_TEST_BINARY="$UNPACKED/bundle/run damsph"
+else
+DAMSPH=("$BUILD/damsph")
+TESTS=("$BUILD/damsph_tests")
+fi
+
+if [ -z "${GPU_BUNDLE:-}" ] && [ "${SKIP_BUILD:-0}" != 1 ]; then
 step "configure and build ($BUILD)"
 mkdir -p "$BUILD"
 if ! cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DDAMSPH_BUILD_FUZZ=OFF -DDAMSPH_BUILD_BENCH=OFF \
@@ -45,14 +71,14 @@ fi
 # From here on a failed check is reported and the next one still runs.
 FAILED=()
 step "backend parity (CPU oracle vs CUDA)"
-if ! timeout 300 "$BUILD/damsph_tests" --gtest_filter='Backends/BackendParity.*:CudaBackend.*' | tee "$PARITY_LOG"; then
+if ! timeout 300 "${TESTS[@]}" --gtest_filter='Backends/BackendParity.*:CudaBackend.*' | tee "$PARITY_LOG"; then
   FAILED+=(parity)
 fi
 if grep -q "SKIPPED \].*cuda" "$PARITY_LOG"; then echo "FAIL: the cuda parity tests were skipped on a GPU machine"; FAILED+=(parity-skipped); fi
 
 step "2D dam break on the GPU through the program"
 OUT=$(mktemp -d)/dambreak-2d
-if timeout 120 "$BUILD/damsph" run cases/dambreak-2d.xml -o "$OUT" --backend cuda --tmax 0.2 -q; then
+if timeout 120 "${DAMSPH[@]}" run cases/dambreak-2d.xml -o "$OUT" --backend cuda --tmax 0.2 -q; then
   test -f "$OUT/snapshots/part_0004.h5" || { echo "FAIL: snapshot 4 missing"; FAILED+=(run-snapshots); }
   tail -2 "$OUT/run.log"
 else
@@ -62,19 +88,19 @@ fi
 step "compute-sanitizer memcheck: out-of-bounds device memory accesses"
 SAN=$(command -v compute-sanitizer || echo /usr/local/cuda/bin/compute-sanitizer)
 if [ -x "$SAN" ]; then
-  timeout 240 "$SAN" --tool memcheck --error-exitcode 9 "$BUILD/damsph_tests" \
+  timeout 240 "$SAN" --tool memcheck --target-processes all --error-exitcode 9 "${TESTS[@]}" \
     --gtest_filter='Backends/BackendParity.DamBreak3DVerletWithLiftingGate/cuda' | tail -5 || FAILED+=(memcheck-3d)
-  timeout 120 "$SAN" --tool memcheck --error-exitcode 9 "$BUILD/damsph" run cases/dambreak-2d.xml \
+  timeout 120 "$SAN" --tool memcheck --target-processes all --error-exitcode 9 "${DAMSPH[@]}" run cases/dambreak-2d.xml \
     -o "$(mktemp -d)/memcheck" --backend cuda --tmax 0.01 -q | tail -5 || FAILED+=(memcheck-2d)
 else
   echo "compute-sanitizer not found: skipped"
 fi
 
 step "SPHERIC Test 2 benchmark, CUDA (mixed pair precision, the default)"
-timeout 420 "$BUILD/damsph" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
+timeout 420 "${DAMSPH[@]}" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
   --dp 0.02 --dp 0.0053 --steps 100 || FAILED+=(bench)
 step "SPHERIC Test 2 benchmark, CUDA, double pair terms (for the ratio)"
-timeout 300 "$BUILD/damsph" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
+timeout 300 "${DAMSPH[@]}" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
   --dp 0.0053 --steps 50 --precision double || FAILED+=(bench-double)
 
 step "done: send $LOG back"

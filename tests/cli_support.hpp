@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,9 +18,11 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `damsph ARGS` (the binary built with the tests) through the shell.
+/// Runs `damsph ARGS` (the binary built with the tests, or the command
+/// DAMSPH_TEST_BINARY names: scripts/gpu-bundle.sh) through the shell.
 inline CommandResult run_damsph(const std::string& args) {
-  const std::string command = std::string(DAMSPH_BINARY) + " " + args + " 2>&1";
+  const char* moved = std::getenv("DAMSPH_TEST_BINARY");
+  const std::string command = std::string(moved && *moved ? moved : DAMSPH_BINARY) + " " + args + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;

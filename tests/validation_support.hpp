@@ -1,6 +1,7 @@
 // Helpers for tests that run whole cases through the library.
 #pragma once
 
+#include <cstdlib>
 #include <string>
 
 #include "case/case_reader.hpp"
@@ -10,8 +11,12 @@
 
 namespace damsph::testing_support {
 
+/// A file of the source tree: the tree the tests were built from, or the
+/// one DAMSPH_TEST_SOURCE_DIR names (the tests run on another machine from
+/// a copy of the tree: scripts/gpu-bundle.sh).
 inline std::string source_path(const std::string& relative) {
-  return std::string(DAMSPH_SOURCE_DIR) + "/" + relative;
+  const char* moved = std::getenv("DAMSPH_TEST_SOURCE_DIR");
+  return std::string(moved && *moved ? moved : DAMSPH_SOURCE_DIR) + "/" + relative;
 }
 
 struct LoadedCase {
