@@ -28,7 +28,7 @@ struct PairCount {
 /// a fluid b (DBC: a wall particle sums its fluid neighbours only). With
 /// mirror_y0 (a symmetry plane at y = 0) the mirror images (x, -y, z) of the
 /// particles count as neighbours too, as the loops' mirror pass sums them.
-/// A cell grid of side support; OpenMP over the particles.
+/// A cell grid of side support / 2; OpenMP over the particles.
 inline PairCount count_pairs(const std::vector<Point3>& point, const std::vector<ParticleKind>& kind,
                              double support, bool mirror_y0) {
   PairCount count;
@@ -45,7 +45,8 @@ inline PairCount count_pairs(const std::vector<Point3>& point, const std::vector
   // The images' side of the plane inside the grid too.
   if (mirror_y0) lo[1] = std::min(lo[1], -hi[1]);
   const auto vec = [](const Point3& p) { return Vec<3>{{p[0], p[1], p[2]}}; };
-  const CellGridShape<3> shape = make_grid_shape<3>(lo, hi, support);
+  // Cells of half the support: 5^3 cells of (support/2)^3 hold fewer candidates than 3^3 of support^3.
+  const CellGridShape<3> shape = make_grid_shape<3>(lo, hi, support, 2);
   std::vector<Vec<3>> position(n);
   for (std::size_t i = 0; i < n; ++i) position[i] = vec(point[i]);
   CellGrid<3> grid;
