@@ -250,5 +250,32 @@ TEST(PairCount, MatchesBruteForce) { check_pair_count(false, false); }
 TEST(PairCount, MatchesBruteForceWithSymmetryPlane) { check_pair_count(true, false); }
 TEST(PairCount, MatchesBruteForceInAPlane) { check_pair_count(false, true); }
 
+// Two small clusters 1 km apart: a grid of their box would hold about 1e15
+// cells of the support. The count is declined (counted false), not allocated.
+TEST(PairCount, DeclinesPointsTooSparseForAGrid) {
+  std::vector<Point3> p;
+  std::vector<ParticleKind> kind;
+  for (int k = 0; k < 10; ++k) {
+    p.push_back({0.001 * k, 0, 0});
+    p.push_back({1000 + 0.001 * k, 1000, 1000});
+    kind.push_back(ParticleKind::Fluid);
+    kind.push_back(ParticleKind::FixedBound);
+  }
+  const PairCount c = count_pairs(p, kind, 0.01, false);
+  EXPECT_FALSE(c.counted);
+  EXPECT_EQ(c.particles, 20);
+  EXPECT_EQ(c.fluid, 10);
+  EXPECT_EQ(c.total(), 0);
+  // The walls' cluster 0.5 m from the fluid's: counted, and right. The
+  // fluid's 10 points, 1 mm apart, are all within 0.01 of each other (10 x 9
+  // ordered pairs); no wall point has a fluid one within 0.01.
+  std::vector<Point3> q = p;
+  for (std::size_t k = 1; k < q.size(); k += 2) q[k] = {0.5 + 0.001 * double(k / 2), 0, 0};
+  const PairCount d = count_pairs(q, kind, 0.01, false);
+  EXPECT_TRUE(d.counted);
+  EXPECT_EQ(d.fluid_pairs, 10 * 9);
+  EXPECT_EQ(d.boundary_pairs, 0);
+}
+
 }  // namespace
 }  // namespace damsph

@@ -141,15 +141,21 @@ int bench_job(const BenchOptions& o) {
       const int evaluations = settings.step_algorithm == StepAlgorithm::Symplectic ? 2 : 1;
       const double pair_evaluations = static_cast<double>(pairs.total()) * evaluations *
                                       static_cast<double>(std::max<std::int64_t>(r.steps, 1));
-      fmt::print("          work at t = 0: {} fluid particles ({:.1f} %), {:.1f} pairs per particle "
-                 "({:.1f} per fluid particle, {:.1f} per boundary particle); forces {:.2f} ns per pair "
-                 "({} evaluation(s) of the forces per step)\n",
-                 pairs.fluid, 100.0 * static_cast<double>(pairs.fluid) / static_cast<double>(particle_count),
-                 static_cast<double>(pairs.total()) / static_cast<double>(particle_count),
-                 static_cast<double>(pairs.fluid_pairs) / static_cast<double>(std::max<std::int64_t>(pairs.fluid, 1)),
-                 static_cast<double>(pairs.boundary_pairs) /
-                     static_cast<double>(std::max<std::int64_t>(pairs.particles - pairs.fluid, 1)),
-                 1e9 * r.phases.forces / pair_evaluations, evaluations);
+      if (!pairs.counted) {
+        fmt::print("          work at t = 0: {} fluid particles; pairs not counted (the particles are "
+                   "too sparse in their bounding box for a counting grid)\n", pairs.fluid);
+      } else {
+        const double fluid = static_cast<double>(pairs.fluid);
+        const double walls = static_cast<double>(pairs.particles - pairs.fluid);
+        fmt::print("          work at t = 0: {} fluid particles ({:.1f} %), {:.1f} pairs per particle "
+                   "({:.1f} per fluid particle, {:.1f} per boundary particle); forces {:.2f} ns per pair "
+                   "({} evaluation(s) of the forces per step)\n",
+                   pairs.fluid, 100.0 * fluid / static_cast<double>(particle_count),
+                   static_cast<double>(pairs.total()) / static_cast<double>(particle_count),
+                   static_cast<double>(pairs.fluid_pairs) / std::max(fluid, 1.0),
+                   static_cast<double>(pairs.boundary_pairs) / std::max(walls, 1.0),
+                   1e9 * r.phases.forces / pair_evaluations, evaluations);
+      }
       if (runs.size() > 1)
         fmt::print("          runs: wall min {:.2f} s, median {:.2f} s, max {:.2f} s\n",
                    runs.front().wall, r.wall, runs.back().wall);

@@ -19,6 +19,7 @@ struct PairCount {
   std::int64_t fluid = 0;           // fluid particles
   std::int64_t fluid_pairs = 0;     // (fluid a, any b) with 0 < r_ab < support: a fluid particle's sum
   std::int64_t boundary_pairs = 0;  // (boundary a, fluid b) with 0 < r_ab < support: a wall's sum
+  bool counted = false;             // false: the points were too sparse for a grid (see count_pairs)
   std::int64_t total() const { return fluid_pairs + boundary_pairs; }
 };
 
@@ -28,12 +29,17 @@ struct PairCount {
 /// a fluid b (DBC: a wall particle sums its fluid neighbours only). With
 /// mirror_y0 (a symmetry plane at y = 0) the mirror images (x, -y, z) of the
 /// particles count as neighbours too, as the loops' mirror pass sums them.
-/// A cell grid of side support / 2; OpenMP over the particles.
+/// A cell grid of side support / 2, or support where that would hold more
+/// cells than points; where even that would hold more than 8 cells per
+/// point (points strewn over a large box), nothing is counted (counted
+/// false) rather than a grid allocated that would outweigh the particles.
+/// OpenMP over the particles.
 inline PairCount count_pairs(const std::vector<Point3>& point, const std::vector<ParticleKind>& kind,
                              double support, bool mirror_y0) {
   PairCount count;
   const std::size_t n = point.size();
   count.particles = static_cast<std::int64_t>(n);
+  count.fluid = std::count(kind.begin(), kind.end(), ParticleKind::Fluid);
   if (n == 0) return count;
   Vec<3> lo, hi;
   for (int a = 0; a < 3; ++a) lo[a] = hi[a] = point[0][a];
@@ -45,8 +51,13 @@ inline PairCount count_pairs(const std::vector<Point3>& point, const std::vector
   // The images' side of the plane inside the grid too.
   if (mirror_y0) lo[1] = std::min(lo[1], -hi[1]);
   const auto vec = [](const Point3& p) { return Vec<3>{{p[0], p[1], p[2]}}; };
-  // Cells of half the support: 5^3 cells of (support/2)^3 hold fewer candidates than 3^3 of support^3.
-  const CellGridShape<3> shape = make_grid_shape<3>(lo, hi, support, 2);
+  // Cells of half the support: 5^3 cells of (support/2)^3 hold fewer
+  // candidates than 3^3 of support^3, at 8 times the cells.
+  CellGridShape<3> shape = make_grid_shape<3>(lo, hi, support, 2);
+  const auto points = static_cast<double>(n);
+  if (static_cast<double>(shape.cell_count()) > points) shape = make_grid_shape<3>(lo, hi, support, 1);
+  if (static_cast<double>(shape.cell_count()) > 8 * points) return count;
+  count.counted = true;
   std::vector<Vec<3>> position(n);
   for (std::size_t i = 0; i < n; ++i) position[i] = vec(point[i]);
   CellGrid<3> grid;
@@ -61,12 +72,11 @@ inline PairCount count_pairs(const std::vector<Point3>& point, const std::vector
   position = {};
   const double support2 = support * support;
   const std::int64_t count_n = static_cast<std::int64_t>(n);
-  std::int64_t fluid_count = 0, fluid_pairs = 0, boundary_pairs = 0;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : fluid_count, fluid_pairs, boundary_pairs)
+  std::int64_t fluid_pairs = 0, boundary_pairs = 0;
+#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : fluid_pairs, boundary_pairs)
   for (std::int64_t i = 0; i < count_n; ++i) {
     const Vec<3> x = sorted[i];
     const bool a_fluid = fluid[i] != 0;
-    fluid_count += a_fluid ? 1 : 0;
     std::int64_t pairs = 0;
     const auto around = [&](const Vec<3>& centre, double sign) {
       for_each_candidate<3>(shape, grid.begin.data(), centre, [&](std::uint32_t j) {
@@ -82,7 +92,6 @@ inline PairCount count_pairs(const std::vector<Point3>& point, const std::vector
     if (mirror_y0 && x[1] < support) around(Vec<3>{{x[0], -x[1], x[2]}}, -1);
     (a_fluid ? fluid_pairs : boundary_pairs) += pairs;
   }
-  count.fluid = fluid_count;
   count.fluid_pairs = fluid_pairs;
   count.boundary_pairs = boundary_pairs;
   return count;
