@@ -21,9 +21,9 @@
 # GPU_BUNDLE=DIR: no build; the programs of DIR/bundle.tar.xz (made on a
 # Debian 12 machine by scripts/gpu-bundle.sh, with every library they load)
 # are unpacked and checked instead: for a GPU machine without damsph's
-# Debian packages (the device machines lent to this project have none, and
-# no network). The tree must be the one the bundle was made from (its
-# cases; the bundle's commit is printed).
+# Debian packages and without a network (the device machines lent to this
+# project, as their tool describes their image). The tree must be the one
+# the bundle was made from (its cases; the bundle's commit is printed).
 set -euo pipefail
 BUILD=${1:-build/gpu}
 LOG=${GPU_CHECK_LOG:-gpu-check.log}
