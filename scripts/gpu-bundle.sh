@@ -29,7 +29,7 @@ grep '^CMAKE_CUDA_ARCHITECTURES' "$BUILD/CMakeCache.txt" || true
 
 STAGE=$(mktemp -d)
 trap 'rm -rf "$STAGE"' EXIT
-mkdir -p "$STAGE/bundle/lib" "$STAGE/bundle/glibc"
+mkdir -p "$STAGE/bundle/lib" "$STAGE/bundle/glibc" "$STAGE/bundle/gcc"
 cp "$BUILD/damsph" "$BUILD/damsph_tests" "$STAGE/bundle/"
 # The libraries the loader resolves for both programs; glibc's apart, so that
 # `run` can leave them out where the machine's own glibc is new enough.
@@ -38,6 +38,15 @@ cp "$BUILD/damsph" "$BUILD/damsph_tests" "$STAGE/bundle/"
 is_glibc() {
   case "$(basename "$1")" in
     ld-linux-x86-64.so.2 | libc.so.6 | libm.so.6 | libdl.so.2 | libpthread.so.0 | librt.so.1 | libresolv.so.2) return 0 ;;
+  esac
+  return 1
+}
+# GCC's C++ and OpenMP runtimes apart too: where the machine's glibc is new
+# enough, its own (newer) ones are preferred, which tools that preload
+# libraries into the programs (compute-sanitizer) may need.
+is_gcc_runtime() {
+  case "$(basename "$1")" in
+    libstdc++.so.6 | libgcc_s.so.1 | libgomp.so.1) return 0 ;;
   esac
   return 1
 }
@@ -50,6 +59,8 @@ for lib in $LIBS; do
   case "$(basename "$lib")" in libcuda.so* | libnvidia-*) continue ;; esac
   if is_glibc "$lib"; then
     cp -L "$lib" "$STAGE/bundle/glibc/"
+  elif is_gcc_runtime "$lib"; then
+    cp -L "$lib" "$STAGE/bundle/gcc/"
   else
     cp -L "$lib" "$STAGE/bundle/lib/"
     strip --strip-unneeded "$STAGE/bundle/lib/$(basename "$lib")" 2>/dev/null || true
@@ -63,10 +74,12 @@ cat > "$STAGE/bundle/run" <<'RUN'
 #!/bin/sh
 # run PROGRAM [ARGS...]: damsph or damsph_tests of this bundle with its own
 # libraries. With the machine's glibc at least as new as the bundle's, the
-# program runs under the machine's loader (so that tools that preload their
-# own libraries, compute-sanitizer, find a glibc they were built for);
-# otherwise under the bundle's loader with the bundle's glibc. The driver's
-# libcuda.so.1 is looked up in the machine's library directories as well.
+# program runs under the machine's loader, with the machine's C++ runtime
+# where it has one (so that tools that preload their own libraries,
+# compute-sanitizer, find the glibc and libstdc++ they were built for);
+# otherwise under the bundle's loader with the bundle's glibc and runtime.
+# The driver's libcuda.so.1 is looked up in the machine's library
+# directories as well.
 here=$(dirname "$(readlink -f "$0")")
 program=$1
 shift
@@ -75,9 +88,9 @@ ours=$(cat "$here/glibc/VERSION")
 theirs=$(getconf GNU_LIBC_VERSION 2>/dev/null | awk '{print $2}')
 newest=$(printf '%s\n%s\n' "$ours" "${theirs:-0}" | sort -V | tail -1)
 if [ -n "$theirs" ] && [ "$newest" = "$theirs" ] && [ -z "${GPU_BUNDLE_OWN_GLIBC:-}" ]; then
-  LD_LIBRARY_PATH="$here/lib:$system${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$here/$program" "$@"
+  LD_LIBRARY_PATH="$here/lib:$system:$here/gcc${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$here/$program" "$@"
 fi
-exec "$here/glibc/ld-linux-x86-64.so.2" --library-path "$here/glibc:$here/lib:$system" "$here/$program" "$@"
+exec "$here/glibc/ld-linux-x86-64.so.2" --library-path "$here/glibc:$here/gcc:$here/lib:$system" "$here/$program" "$@"
 RUN
 chmod +x "$STAGE/bundle/run"
 mkdir -p "$OUT"
