@@ -7,14 +7,20 @@
 # 2. runs the backend parity tests: the cuda stamp must PASS (not SKIP);
 # 3. runs the 2D dam break through the program on the GPU (snapshots are
 #    written on a host thread while the GPU steps) and checks its outputs;
-# 4. runs the 3D parity case and a short 2D run under compute-sanitizer's
-#    memcheck;
-# 5. benchmarks the SPHERIC Test 2 dam break (cases/spheric-dambreak-3d.xml:
+# 4. benchmarks the SPHERIC Test 2 dam break (cases/spheric-dambreak-3d.xml:
 #    Verlet, Wendland, h = 2 dp, Molteni 0.1, alpha 0.02, DBC, CFL 0.2) at
 #    dp 0.02 (119,809 particles) and dp 0.0053 (5,075,903), 100 timed steps
 #    each: ms per step, particle-steps/s and GPU bytes per particle
 #    (cudaMemGetInfo). Targets (issue 6): <= 6 ms/step, <= 100 B/particle.
-#    Then dp 0.0053 with double pair terms (--precision double), 50 steps.
+#    Then dp 0.0053 with double pair terms (--precision double), 50 steps;
+# 5. last (its slowdown is the least predictable): a short 2D run and the
+#    3D parity case under compute-sanitizer's memcheck.
+# The checks share one time budget, GPU_CHECK_BUDGET_S seconds from the
+# start (default 540: a device call's limit is 600): each one's timeout is
+# its own cap or what is left of the budget, whichever is smaller, and a
+# check that would start with under 20 s left is reported as not run. So
+# one call brings back the parity and the figures even if a later check
+# hangs.
 # Everything it prints goes to $GPU_CHECK_LOG (default gpu-check.log) as well.
 # SKIP_BUILD=1 reuses an earlier build in BUILD_DIR (a rerun after a fix to
 # this script only). On one H100: build 3-5 min, checks 3-4 min.
@@ -30,6 +36,15 @@ LOG=${GPU_CHECK_LOG:-gpu-check.log}
 PARITY_LOG=${LOG%.log}-parity.log
 exec > >(tee "$LOG") 2>&1
 step() { printf '\n=== %s (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
+BUDGET=${GPU_CHECK_BUDGET_S:-540}
+START=$SECONDS
+# limit CAP: prints the seconds a check may take (its cap, or what is left of
+# the budget), or fails when under 20 s are left.
+limit() {
+  local left=$((BUDGET - (SECONDS - START)))
+  [ "$left" -ge 20 ] || return 1
+  echo $((left < $1 ? left : $1))
+}
 
 step "device"
 nvidia-smi --query-gpu=name,memory.total,driver_version,compute_cap --format=csv || true
@@ -70,38 +85,44 @@ fi
 
 # From here on a failed check is reported and the next one still runs.
 FAILED=()
+# run_check NAME CAP COMMAND...: COMMAND under timeout, within the budget.
+run_check() {
+  local name=$1 cap=$2 t
+  shift 2
+  if ! t=$(limit "$cap"); then echo "NOT RUN: $name (time budget of ${BUDGET} s spent)"; FAILED+=("$name-not-run"); return 1; fi
+  timeout "$t" "$@" || { echo "FAIL: $name (exit $?)"; FAILED+=("$name"); return 1; }
+}
+
 step "backend parity (CPU oracle vs CUDA)"
-if ! timeout 300 "${TESTS[@]}" --gtest_filter='Backends/BackendParity.*:CudaBackend.*' | tee "$PARITY_LOG"; then
-  FAILED+=(parity)
-fi
+run_check parity 300 "${TESTS[@]}" --gtest_filter='Backends/BackendParity.*:CudaBackend.*' \
+  > >(tee "$PARITY_LOG") || true
+sleep 1  # the tee of the parity log
 if grep -q "SKIPPED \].*cuda" "$PARITY_LOG"; then echo "FAIL: the cuda parity tests were skipped on a GPU machine"; FAILED+=(parity-skipped); fi
 
 step "2D dam break on the GPU through the program"
-OUT=$(mktemp -d)/dambreak-2d
-if timeout 120 "${DAMSPH[@]}" run cases/dambreak-2d.xml -o "$OUT" --backend cuda --tmax 0.2 -q; then
-  test -f "$OUT/snapshots/part_0004.h5" || { echo "FAIL: snapshot 4 missing"; FAILED+=(run-snapshots); }
-  tail -2 "$OUT/run.log"
-else
-  FAILED+=(run)
+RUN_OUT=$(mktemp -d)/dambreak-2d
+if run_check run 120 "${DAMSPH[@]}" run cases/dambreak-2d.xml -o "$RUN_OUT" --backend cuda --tmax 0.2 -q; then
+  test -f "$RUN_OUT/snapshots/part_0004.h5" || { echo "FAIL: snapshot 4 missing"; FAILED+=(run-snapshots); }
+  tail -2 "$RUN_OUT/run.log"
 fi
+
+step "SPHERIC Test 2 benchmark, CUDA (mixed pair precision, the default)"
+run_check bench 300 "${DAMSPH[@]}" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
+  --dp 0.02 --dp 0.0053 --steps 100 || true
+step "SPHERIC Test 2 benchmark, CUDA, double pair terms (for the ratio)"
+run_check bench-double 180 "${DAMSPH[@]}" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
+  --dp 0.0053 --steps 50 --precision double || true
 
 step "compute-sanitizer memcheck: out-of-bounds device memory accesses"
 SAN=$(command -v compute-sanitizer || echo /usr/local/cuda/bin/compute-sanitizer)
 if [ -x "$SAN" ]; then
-  timeout 240 "$SAN" --tool memcheck --target-processes all --error-exitcode 9 "${TESTS[@]}" \
-    --gtest_filter='Backends/BackendParity.DamBreak3DVerletWithLiftingGate/cuda' | tail -5 || FAILED+=(memcheck-3d)
-  timeout 120 "$SAN" --tool memcheck --target-processes all --error-exitcode 9 "${DAMSPH[@]}" run cases/dambreak-2d.xml \
-    -o "$(mktemp -d)/memcheck" --backend cuda --tmax 0.01 -q | tail -5 || FAILED+=(memcheck-2d)
+  run_check memcheck-2d 120 "$SAN" --tool memcheck --target-processes all --error-exitcode 9 \
+    "${DAMSPH[@]}" run cases/dambreak-2d.xml -o "$(mktemp -d)/memcheck" --backend cuda --tmax 0.01 -q || true
+  run_check memcheck-3d 240 "$SAN" --tool memcheck --target-processes all --error-exitcode 9 "${TESTS[@]}" \
+    --gtest_filter='Backends/BackendParity.DamBreak3DVerletWithLiftingGate/cuda' || true
 else
   echo "compute-sanitizer not found: skipped"
 fi
-
-step "SPHERIC Test 2 benchmark, CUDA (mixed pair precision, the default)"
-timeout 420 "${DAMSPH[@]}" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
-  --dp 0.02 --dp 0.0053 --steps 100 || FAILED+=(bench)
-step "SPHERIC Test 2 benchmark, CUDA, double pair terms (for the ratio)"
-timeout 300 "${DAMSPH[@]}" bench --backend cuda --case cases/spheric-dambreak-3d.xml \
-  --dp 0.0053 --steps 50 --precision double || FAILED+=(bench-double)
 
 step "done: send $LOG back"
 if [ ${#FAILED[@]} -gt 0 ]; then echo "FAILED: ${FAILED[*]}"; exit 1; fi
