@@ -39,6 +39,7 @@
 #include <map>
 #include <string>
 
+#include "backends/cpu/cpu_backend.hpp"
 #include "backends/cuda/cuda_backend.hpp"
 #include "cli_support.hpp"
 #include "solver/physics_setup.hpp"
@@ -70,6 +71,11 @@ RunResult<D> run_case(const LoadedCase& c, const SolverSettings& settings, const
                       int steps, int threads, bool jitter = false) {
   const int previous = omp_get_max_threads();
   omp_set_num_threads(threads);
+  // The CPU runs its gather loop (CpuForceLoop::Fast): the CUDA backend's
+  // order of the pairs and of the sums (the default pair-once loop sums in
+  // another order, rates_pair_once.hpp).
+  const CpuForceLoop previous_loop = default_cpu_force_loop();
+  set_default_cpu_force_loop(CpuForceLoop::Fast);
   ParticleArrays<D> arrays = make_particle_arrays<D>(c.initial, settings);
   if (jitter) {
     std::uint32_t state = 12345;
@@ -83,6 +89,7 @@ RunResult<D> run_case(const LoadedCase& c, const SolverSettings& settings, const
     }
   }
   Simulation<D> sim(settings, std::move(arrays), SolverCounters{}, backend);
+  set_default_cpu_force_loop(previous_loop);
   for (int k = 0; k < steps; ++k) sim.step();
   omp_set_num_threads(previous);
   RunResult<D> r;

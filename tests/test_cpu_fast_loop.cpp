@@ -170,7 +170,8 @@ void expect_same_row_lists() {
   for (int a = 1; a < D; ++a) x[a] = 0.0;
   const Real support2 = 0.03 * 0.03;
   std::size_t kept = 0;
-  for (const bool fluid_only : {false, true})
+  using fast_rates_detail::KindSelect;
+  for (const KindSelect kinds : {KindSelect::Any, KindSelect::Fluid})
     for (const bool mirrored : {false, true})
       for (std::uint32_t b = 0; b < 9; ++b)
         // Row ends every 13 (all tails mod 8), and the array's end (the
@@ -179,13 +180,11 @@ void expect_same_row_lists() {
           std::vector<std::uint32_t> a_list(n + 8, 0xffffffffu), b_list(n + 8, 0xffffffffu);
           std::vector<Real> r2(n);
           const std::uint32_t m0 = 3;  // appended after earlier rows' entries
-          const std::uint32_t ma =
-              fluid_only ? fast_rates_detail::filter_row<D, true>(x, coords, kind.data(), mirrored, support2, b, e,
-                                                                  r2.data(), a_list.data(), m0)
-                         : fast_rates_detail::filter_row<D, false>(x, coords, kind.data(), mirrored, support2, b,
-                                                                   e, r2.data(), a_list.data(), m0);
+          const auto scalar = kinds == KindSelect::Fluid ? &fast_rates_detail::filter_row<D, KindSelect::Fluid>
+                                                         : &fast_rates_detail::filter_row<D, KindSelect::Any>;
+          const std::uint32_t ma = scalar(x, coords, kind.data(), mirrored, support2, b, e, r2.data(), a_list.data(), m0);
           const std::uint32_t mb =
-              vector_filter(x, coords, kind.data(), std::uint32_t(n), fluid_only, mirrored, support2, b, e,
+              vector_filter(x, coords, kind.data(), std::uint32_t(n), kinds, mirrored, support2, b, e,
                             b_list.data(), m0);
           ASSERT_EQ(ma, mb) << "b " << b << " e " << e;
           for (std::uint32_t k = m0; k < ma; ++k) ASSERT_EQ(a_list[k], b_list[k]) << "k " << k;
@@ -258,7 +257,7 @@ void expect_same_row_blocks() {
         for (std::uint32_t e = b; e <= n; e = (e == n ? n + 1 : std::min<std::uint32_t>(e + 13, n))) {
           std::vector<std::uint32_t> list(n + 8);
           std::vector<Real> r2(n);
-          const std::uint32_t m = fast_rates_detail::filter_row<D, false>(
+          const std::uint32_t m = fast_rates_detail::filter_row<D, fast_rates_detail::KindSelect::Any>(
               x, coords, kind.data(), mirrored, support2, b, e, r2.data(), list.data(), 0);
           // 5 earlier pairs (the same in both blocks), then the row's.
           const std::uint32_t m0 = 5;
@@ -339,6 +338,7 @@ TEST(FastLoop, DenseClusterEqualsReference) {
       fast_rates_detail::set_fused_rows_enabled(fused);
       fast_rates_detail::set_row_simd(simd);
       CpuBackend<3> fast(initial), reference(initial);
+      fast.set_force_loop(CpuForceLoop::Fast);
       reference.set_force_loop(CpuForceLoop::Reference);
       fast.sort(shape);
       reference.sort(shape);
@@ -400,7 +400,7 @@ TEST(FastLoop, DamBreakRunEqualsReferenceSymplecticWendland) {
 /// against the unoptimised one (reference loop, double pair terms): the
 /// benchmark dam break at dp = 0.03 m run to t = 0.2 s (the column is
 /// collapsing, the front at 0.6 m, 2 m/s), every fluid particle and the front.
-void expect_mixed_run_matches_double(const char* scheme) {
+void expect_mixed_run_matches_double(const char* scheme, CpuForceLoop loop = CpuForceLoop::Fast) {
   CaseSpec spec = read_case_text(benchmark_case_xml(scheme), "bench-dambreak3d.xml", 0.03);
   const InitialParticles initial = build_particles(spec);
   SolverSettings settings = resolve_settings(spec, initial);
@@ -409,7 +409,7 @@ void expect_mixed_run_matches_double(const char* scheme) {
   set_default_cpu_force_loop(CpuForceLoop::Reference);
   Simulation<3> reference(settings, initial, "cpu");
   settings.pair_precision = static_cast<int>(PairPrecision::Mixed);
-  set_default_cpu_force_loop(CpuForceLoop::Fast);
+  set_default_cpu_force_loop(loop);
   Simulation<3> fast(settings, initial, "cpu");
   set_default_cpu_force_loop(saved);
   const double t_end = 0.2;
@@ -444,9 +444,10 @@ void expect_mixed_run_matches_double(const char* scheme) {
   // orders of magnitude below the method's own error at this dp (of order dp
   // in the front, percents in velocity), and a missed or wrong pair term
   // would exceed them within a step.
-  std::printf("    mixed vs double at t = %.3f s: max |dx| %.3g m, max |dv| %.3g m/s (max speed %.3g), "
+  std::printf("    mixed (%s loop) vs double at t = %.3f s: max |dx| %.3g m, max |dv| %.3g m/s (max speed %.3g), "
               "max |drho| %.3g kg/m3, front %.4f vs %.4f m\n",
-              fast.counters().time, max_dx, max_dv, max_speed, max_drho, front_a, front_b);
+              cpu_force_loop_name(loop), fast.counters().time, max_dx, max_dv, max_speed, max_drho, front_a,
+              front_b);
   EXPECT_GT(max_speed, 1.0);  // not vacuous: the column is collapsing
   EXPECT_LT(max_dx, 3e-5 * settings.dp);
   EXPECT_LT(max_dv, 1e-4 * max_speed);
@@ -460,6 +461,14 @@ TEST(FastLoop, MixedPrecisionRunMatchesDoubleVerletCubic) {
 }
 TEST(FastLoop, MixedPrecisionRunMatchesDoubleSymplecticWendland) {
   expect_mixed_run_matches_double("symplectic-wendland");
+}
+// The same bounds for the pair-once loop (rates_pair_once.hpp), whose sums
+// run in another order and sum the scattered terms in float.
+TEST(FastLoop, PairOnceMixedRunMatchesDoubleVerletCubic) {
+  expect_mixed_run_matches_double("verlet-cubic", CpuForceLoop::PairOnce);
+}
+TEST(FastLoop, PairOnceMixedRunMatchesDoubleSymplecticWendland) {
+  expect_mixed_run_matches_double("symplectic-wendland", CpuForceLoop::PairOnce);
 }
 
 }  // namespace

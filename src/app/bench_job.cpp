@@ -16,6 +16,7 @@
 
 #include "app/jobs.hpp"
 #include "app/standard_cases.hpp"
+#include "backends/cpu/cpu_backend.hpp"
 #include "backends/cpu/rates_fast.hpp"
 #include "backends/cpu/thread_pinning.hpp"
 #include "backends/cuda/cuda_backend.hpp"
@@ -95,9 +96,14 @@ int bench_job(const BenchOptions& o) {
                  window, o.scheme);
     else
       fmt::print("damsph bench: {}, {}\n", o.case_file, window);
-    fmt::print("{}; CPU pair loop for {}, row filters {}; median of {} run(s)\n",
+    if (o.cpu_loop != "default")
+      set_default_cpu_force_loop(o.cpu_loop == "fast"        ? CpuForceLoop::Fast
+                                 : o.cpu_loop == "pair-once" ? CpuForceLoop::PairOnce
+                                                             : CpuForceLoop::Reference);
+    fmt::print("{}; CPU pair loop for {}, row filters {}, {} loop; median of {} run(s)\n",
                configure_threads(o.threads), fluid_pairs_instruction_set(),
-               fast_rates_detail::row_simd_name(fast_rates_detail::row_simd()), o.repeat);
+               fast_rates_detail::row_simd_name(fast_rates_detail::row_simd()),
+               cpu_force_loop_name(default_cpu_force_loop()), o.repeat);
     fmt::print("{:>9} {:>10} {:>7} {:>10} {:>10} {:>12} {:>16} {:>9} {:>12}\n", "dp (m)", "particles",
                "steps", "wall (s)", "ms/step", "ns/p-step", "particle-steps/s", "RSS (MB)", "GPU B/part.");
     for (double dp : o.dp) {

@@ -38,6 +38,7 @@ struct BenchOptions {
   int repeat = 1;  // timed runs per resolution; the median run is reported
   std::string cells = "auto";  // neighbour cells: auto, 2h or h
   std::string precision = "mixed";  // pair terms: mixed or double
+  std::string cpu_loop = "default";  // the CPU force loop: default, fast, pair-once or reference
 };
 
 struct IsosurfaceOptions {

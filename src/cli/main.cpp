@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"mixed", "double"}));
   bench_cmd->add_option("--scheme", bench.scheme, "verlet-cubic (DualSPHysics' example settings) or symplectic-wendland")
       ->check(CLI::IsMember({"verlet-cubic", "symplectic-wendland"}));
+  bench_cmd->add_option("--cpu-loop", bench.cpu_loop, "CPU force loop: default, fast (gather), pair-once or "
+                        "reference (to compare loops in one build)")
+      ->check(CLI::IsMember({"default", "fast", "pair-once", "reference"}));
 
   damsph::IsosurfaceOptions iso;
   auto* iso_cmd = app.add_subcommand("isosurface", "Free-surface meshes of a run's snapshots for ParaView (.vtp + .pvd)");

@@ -123,15 +123,14 @@ void sort_into_cells(const Vec<D>* position, std::size_t n, const CellGridShape<
   sort_into_cells(position, n, shape, grid, order.data(), cell_scratch.data());
 }
 
-/// Calls row(first, last) for every row of cells around x (its own cell
-/// included): the cells [first, last) by linear index, contiguous since x is
-/// the fastest index, in a fixed order: rows by increasing (z, y); a row is
-/// the cells x - reach ... x + reach of one (y, z).
+/// Calls row(first, last) for every row of cells around the cell of
+/// coordinates c (each within the grid; that cell included): the cells
+/// [first, last) by linear index, contiguous since x is the fastest index, in
+/// a fixed order: rows by increasing (z, y); a row is the cells x - reach ...
+/// x + reach of one (y, z).
 template <int D, class Row>
-DAMSPH_HD inline void for_each_candidate_cell_row(const CellGridShape<D>& s, const Vec<D>& x,
-                                                  Row&& row) {
-  int c[D];
-  for (int a = 0; a < D; ++a) c[a] = s.coordinate(x[a], a);
+DAMSPH_HD inline void for_each_candidate_cell_row_of_cell(const CellGridShape<D>& s, const int* c,
+                                                          Row&& row) {
   const int r = s.reach;
   const int x_lo = c[0] >= r ? c[0] - r : 0;
   const int x_hi = c[0] + r < s.dims[0] ? c[0] + r : s.dims[0] - 1;
@@ -153,6 +152,15 @@ DAMSPH_HD inline void for_each_candidate_cell_row(const CellGridShape<D>& s, con
       }
     }
   }
+}
+
+/// The same around the cell that holds point x.
+template <int D, class Row>
+DAMSPH_HD inline void for_each_candidate_cell_row(const CellGridShape<D>& s, const Vec<D>& x,
+                                                  Row&& row) {
+  int c[D];
+  for (int a = 0; a < D; ++a) c[a] = s.coordinate(x[a], a);
+  for_each_candidate_cell_row_of_cell<D>(s, c, row);
 }
 
 /// Calls row(b, e) for every contiguous range [b, e) of sorted particles in

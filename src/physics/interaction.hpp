@@ -114,6 +114,24 @@ DAMSPH_HD inline PairInput<D, T> pair_input(const Vec<D>& rab, const PairSide<D>
   return in;
 }
 
+/// The PairInput of the same pair seen from b, given a's density in T:
+/// rab, vab and rho_diff negated (exactly), the sums the same. It equals
+/// pair_input of (b, a) bit for bit (x_b - x_a rounds to -(x_a - x_b)), so a
+/// loop that evaluates each pair once gets b's terms as a loop over b's
+/// neighbours would. For two fluid particles of equal mass, b's
+/// pressure_viscous and continuity are then exactly -a's and a's (the
+/// gradient flips sign, v_ab . r_ab does not); its diffusion differs (m_a /
+/// rho_a, and the hydrostatic term of r_ba).
+template <int D, class T>
+DAMSPH_HD inline PairInput<D, T> reversed_pair_input(const PairInput<D, T>& in, T rho_a) {
+  PairInput<D, T> out = in;
+  out.rab = -in.rab;
+  out.vab = -in.vab;
+  out.rho_b = rho_a;
+  out.rho_diff = -in.rho_diff;
+  return out;
+}
+
 /// What neighbour b adds to fluid particle a, term by term.
 template <int D, class T = Real>
 struct FluidPairTerms {

@@ -9,16 +9,25 @@
 #include <utility>
 
 #include "backends/cpu/rates_loop.hpp"
+#include "backends/cpu/rates_pair_once.hpp"
 #include "physics/time_integration.hpp"
 
 namespace damsph {
 
 namespace {
-std::atomic<CpuForceLoop> g_default_loop{CpuForceLoop::Fast};
+std::atomic<CpuForceLoop> g_default_loop{CpuForceLoop::PairOnce};
 }  // namespace
 
 void set_default_cpu_force_loop(CpuForceLoop loop) { g_default_loop = loop; }
 CpuForceLoop default_cpu_force_loop() { return g_default_loop; }
+const char* cpu_force_loop_name(CpuForceLoop loop) {
+  switch (loop) {
+    case CpuForceLoop::Ordered: return "ordered";
+    case CpuForceLoop::Reference: return "reference";
+    case CpuForceLoop::PairOnce: return "pair-once";
+    default: return "fast";
+  }
+}
 
 template <int D>
 CpuBackend<D>::CpuBackend(ParticleArrays<D> particles) : particles_(std::move(particles)) {
@@ -95,7 +104,12 @@ RateSummary CpuBackend<D>::rates_in(const PhysicsParams<D>& params) {
       return compute_rates_with(particles_, grid_, params, CubicSpline<D, T>::make(params.h));
     return compute_rates_with(particles_, grid_, params, WendlandC2<D, T>::make(params.h));
   }
-  const bool vectorise = force_loop_ == CpuForceLoop::Fast;
+  if (force_loop_ == CpuForceLoop::PairOnce && pair_block_applies(params)) {
+    if (params.kernel == KernelType::CubicSpline)
+      return compute_rates_pair_once(particles_, grid_, params, CubicSpline<D, T>::make(params.h), fast_);
+    return compute_rates_pair_once(particles_, grid_, params, WendlandC2<D, T>::make(params.h), fast_);
+  }
+  const bool vectorise = force_loop_ != CpuForceLoop::Ordered;
   if (params.kernel == KernelType::CubicSpline)
     return compute_rates_fast(particles_, grid_, params, CubicSpline<D, T>::make(params.h), fast_,
                               vectorise);

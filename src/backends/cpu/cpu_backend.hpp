@@ -10,16 +10,22 @@
 
 namespace damsph {
 
-/// Which gather loop computes the rates. Reference: the plain loop, kept to
+/// Which loop computes the rates. Reference: the plain gather loop, kept to
 /// check the others. Ordered: neighbour lists, same pairs in the same order,
-/// the same results to the last bit. Fast (default): Ordered with the pair
-/// terms of fluid particles vectorised, again the same results to the last
-/// bit. Each runs its pair terms in the scalar of PhysicsParams::pair_precision.
-enum class CpuForceLoop { Fast, Ordered, Reference };
+/// the same results to the last bit. Fast: Ordered with the pair terms of
+/// fluid particles vectorised, again the same results to the last bit (the
+/// CUDA backend's order: the oracle of the parity tests). PairOnce
+/// (default): each fluid pair evaluated once for both particles
+/// (rates_pair_once.hpp; the sums in another order, so equal to the others
+/// within rounding); Fast where its vectorised pair terms do not apply.
+/// Each runs its pair terms in the scalar of PhysicsParams::pair_precision.
+enum class CpuForceLoop { Fast, Ordered, Reference, PairOnce };
 
 /// The loop of CpuBackends constructed from now on (tests select the reference).
 void set_default_cpu_force_loop(CpuForceLoop loop);
 CpuForceLoop default_cpu_force_loop();
+/// "fast", "ordered", "reference" or "pair-once".
+const char* cpu_force_loop_name(CpuForceLoop loop);
 
 template <int D>
 class CpuBackend final : public Backend<D> {

@@ -30,6 +30,9 @@ struct FastRatesScratch {
   // Bit c of word c / 64: cell c holds a fluid particle (a boundary
   // particle's rows without fluid are skipped). 1 bit per cell.
   std::vector<std::uint64_t> fluid_cells;
+  // The pair-once loop only: the fluid particles within the support of a
+  // boundary particle (1 bit per particle).
+  std::vector<std::uint64_t> near_boundary;
 };
 
 /// Whether particle j is fluid, from the kind array (ParticleKind::Fluid is
@@ -38,7 +41,8 @@ inline bool is_fluid(const ParticleKind* kind, std::uint32_t j) { return kind[j]
 static_assert(static_cast<int>(ParticleKind::Fluid) == 0 && sizeof(ParticleKind) == 1,
               "the row filters read fluid as a zero byte of the kind array");
 
-/// Whether any of the cells [first, last) (at most 64) holds fluid.
+/// Whether any of the cells [first, last) (at most 64) has its bit set
+/// (holds fluid, with FastRatesScratch::fluid_cells).
 inline bool any_fluid_cell(const std::uint64_t* bits, std::int64_t first, std::int64_t last) {
   const int count = static_cast<int>(last - first);
   const std::int64_t word = first >> 6;
@@ -51,12 +55,16 @@ inline bool any_fluid_cell(const std::uint64_t* bits, std::int64_t first, std::i
 
 namespace fast_rates_detail {
 
+/// Which candidates a row filter keeps, by kind (within the support): every
+/// one, or the fluid ones (a boundary particle's neighbours).
+enum class KindSelect : std::uint8_t { Any, Fluid };
+
 /// Appends to list the particles j in [b, e) with 0 < |x - x_j|^2 < support2
-/// (and, when FluidOnly, fluid j), x_j with y mirrored when mirrored. The
+/// (and of the kinds Kinds selects), x_j with y mirrored when mirrored. The
 /// squared distances are computed first in a loop that vectorises, then the
 /// list is compacted without a branch: the index is always written and the
 /// count advanced by the test's outcome.
-template <int D, bool FluidOnly>
+template <int D, KindSelect Kinds>
 inline std::uint32_t filter_row(const Vec<D>& x, const Real* const* coordinate,
                                 const ParticleKind* kind, bool mirrored, Real support2,
                                 std::uint32_t b, std::uint32_t e, Real* __restrict r2,
@@ -83,7 +91,7 @@ inline std::uint32_t filter_row(const Vec<D>& x, const Real* const* coordinate,
   for (std::uint32_t k = 0; k < count; ++k) {
     list[m] = b + k;
     bool keep = (r2[k] < support2) & (r2[k] != 0);
-    if constexpr (FluidOnly) keep = keep & is_fluid(kind, b + k);
+    if constexpr (Kinds == KindSelect::Fluid) keep = keep & is_fluid(kind, b + k);
     m += keep ? 1u : 0u;
   }
   return m;
@@ -113,7 +121,7 @@ RowSimd row_simd();
 template <int D>
 using RowFilter = std::uint32_t (*)(const Vec<D>& x, const Real* const* coordinate,
                                     const ParticleKind* kind, std::uint32_t size,
-                                    bool fluid_only, bool mirrored, Real support2,
+                                    KindSelect kinds, bool mirrored, Real support2,
                                     std::uint32_t b, std::uint32_t e, std::uint32_t* list,
                                     std::uint32_t m);
 
@@ -150,14 +158,37 @@ using RowToBlock = std::uint32_t (*)(const Vec<D>& x, const PairSide<D>& a,
                                      NeighbourBlock<D, float>& blk, std::uint32_t m);
 
 /// The filter-and-fill for float pair terms for s (null for Scalar: then
-/// filter, list and fill_block run).
+/// filter, list and fill_block run); indexed: it also writes each pair's b
+/// to the block's index (the pair-once loop).
 template <int D>
-RowToBlock<D> row_to_block(RowSimd s);
+RowToBlock<D> row_to_block(RowSimd s, bool indexed = false);
 
 /// Tests: whether the fast loop may use row_to_block (default true), so that
 /// the list-and-fill path is checked on a CPU with AVX2 or AVX-512 too.
 void set_fused_rows_enabled(bool enabled);
 bool fused_rows_enabled();
+
+/// Appends to list (grown as needed) the candidates [b, e) within the
+/// support of x and of the kinds selected: with vector_filter if not null,
+/// else with filter_row.
+template <int D>
+inline std::uint32_t append_row_neighbours(const Vec<D>& x, const Real* const* coordinate,
+                                           const ParticleKind* kind, std::uint32_t size,
+                                           KindSelect kinds, bool mirrored, Real support2,
+                                           RowFilter<D> vector_filter, std::uint32_t b,
+                                           std::uint32_t e, std::vector<std::uint32_t>& list,
+                                           std::vector<Real>& distance2, std::uint32_t m) {
+  // + 8: the vector filters may write past the entries they keep.
+  if (list.size() < std::size_t(m) + (e - b) + 8) list.resize(2 * (std::size_t(m) + (e - b)) + 8);
+  if (vector_filter)
+    return vector_filter(x, coordinate, kind, size, kinds, mirrored, support2, b, e, list.data(), m);
+  if (distance2.size() < e - b) distance2.resize(2 * std::size_t(e - b));
+  return kinds == KindSelect::Fluid
+             ? filter_row<D, KindSelect::Fluid>(x, coordinate, kind, mirrored, support2, b, e,
+                                                distance2.data(), list.data(), m)
+             : filter_row<D, KindSelect::Any>(x, coordinate, kind, mirrored, support2, b, e,
+                                              distance2.data(), list.data(), m);
+}
 
 /// The neighbours of x in the cells around cell_point, into list (grown as needed).
 template <int D>
@@ -170,22 +201,13 @@ inline std::uint32_t gather_neighbours(const CellGridShape<D>& shape, const std:
                                        std::vector<std::uint32_t>& list,
                                        std::vector<Real>& distance2) {
   std::uint32_t m = 0;
+  const KindSelect kinds = fluid_only ? KindSelect::Fluid : KindSelect::Any;
   for_each_candidate_cell_row<D>(shape, cell_point, [&](std::int64_t first, std::int64_t last) {
     // A boundary particle sees fluid neighbours only: a row without fluid
     // adds nothing (most wall particles, away from the water).
     if (fluid_only && !any_fluid_cell(fluid_cells, first, last)) return;
-    const std::uint32_t b = begin[first], e = begin[last];
-    // + 8: the vector filters may write past the entries they keep.
-    if (list.size() < std::size_t(m) + (e - b) + 8) list.resize(2 * (std::size_t(m) + (e - b)) + 8);
-    if (vector_filter) {
-      m = vector_filter(x, coordinate, kind, size, fluid_only, mirrored, support2, b, e, list.data(), m);
-      return;
-    }
-    if (distance2.size() < e - b) distance2.resize(2 * std::size_t(e - b));
-    m = fluid_only ? filter_row<D, true>(x, coordinate, kind, mirrored, support2, b, e,
-                                         distance2.data(), list.data(), m)
-                   : filter_row<D, false>(x, coordinate, kind, mirrored, support2, b, e,
-                                          distance2.data(), list.data(), m);
+    m = append_row_neighbours<D>(x, coordinate, kind, size, kinds, mirrored, support2,
+                                 vector_filter, begin[first], begin[last], list, distance2, m);
   });
   return m;
 }
@@ -215,7 +237,12 @@ struct NeighbourBlock {
   // 1 for a fluid b, else 0, as a T: a byte would make the vectoriser take
   // 64 pairs per iteration (a vector of bytes) and run shorter lists scalar.
   alignas(64) T fluid[kChunk];
-  alignas(64) T term[D + 3][kChunk];   // per pair: acceleration terms, continuity, diffusion, |mu|
+  // per pair: acceleration terms, continuity, diffusion, |mu|, and (pair-once
+  // loop only) the diffusion of the pair seen from b
+  alignas(64) T term[D + 4][kChunk];
+  // b's index (the fused rows write it only when asked; the pair-once loop)
+  alignas(64) std::uint32_t index[kChunk];
+  T rho_a;  // a's density in T (the pair-once loop's terms of b)
 };
 
 /// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
@@ -237,14 +264,16 @@ inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
   }
 }
 
-/// Fills blk with the pairs of particle a (at ri) and m <= kChunk listed
-/// neighbours (all mirrored or none): each field as pair_input forms it,
-/// the same operations on the same values, so the same PairInput.
+/// Fills blk's pairs at ... at + m - 1 (at + m <= kChunk) with the pairs of
+/// particle a (at ri) and m listed neighbours (all mirrored or none): each
+/// field as pair_input forms it, the same operations on the same values, so
+/// the same PairInput; and their indices. Then pads the block.
 template <int D, class T>
 inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32_t* nb,
                        std::uint32_t m, bool mirrored, const Vec<D>* position,
                        const Vec<D>* velocity, const Real* density, const T* pressure_term,
-                       const T* sound, const ParticleKind* kind, NeighbourBlock<D, T>& blk) {
+                       const T* sound, const ParticleKind* kind, NeighbourBlock<D, T>& blk,
+                       std::uint32_t at = 0) {
   const Real sign = mirrored ? Real(-1) : Real(1);
   // Two passes: the vectors, then the scalars (fewer live pointers per loop,
   // so none of them is spilled to the stack). The mirror image of j has
@@ -253,27 +282,32 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
     const std::uint32_t j = nb[k];
     for (int c = 0; c < D; ++c) {
       const Real s = (D == 3 && c == 1) ? sign : Real(1);
-      blk.rab[c][k] = static_cast<T>(ri[c] - s * position[j][c]);
-      blk.vab[c][k] = static_cast<T>(a.velocity[c] - s * velocity[j][c]);
+      blk.rab[c][at + k] = static_cast<T>(ri[c] - s * position[j][c]);
+      blk.vab[c][at + k] = static_cast<T>(a.velocity[c] - s * velocity[j][c]);
     }
   }
   for (std::uint32_t k = 0; k < m; ++k) {
     const std::uint32_t j = nb[k];
-    blk.rho_b[k] = static_cast<T>(density[j]);
-    blk.rho_diff[k] = static_cast<T>(a.density - density[j]);
-    blk.rho_sum[k] = static_cast<T>(a.density + density[j]);
-    blk.pressure_sum[k] = static_cast<T>(a.pressure_term + Real(pressure_term[j]));
-    blk.sound_sum[k] = static_cast<T>(a.sound_speed + Real(sound[j]));
-    blk.fluid[k] = is_fluid(kind, j) ? T(1) : T(0);
+    blk.rho_b[at + k] = static_cast<T>(density[j]);
+    blk.rho_diff[at + k] = static_cast<T>(a.density - density[j]);
+    blk.rho_sum[at + k] = static_cast<T>(a.density + density[j]);
+    blk.pressure_sum[at + k] = static_cast<T>(a.pressure_term + Real(pressure_term[j]));
+    blk.sound_sum[at + k] = static_cast<T>(a.sound_speed + Real(sound[j]));
+    blk.fluid[at + k] = is_fluid(kind, j) ? T(1) : T(0);
+    blk.index[at + k] = j;
   }
-  pad_block(blk, m);
+  pad_block(blk, at + m);
 }
 
 
 /// The terms of blk's first mp pairs (mp a multiple of kLanes) into its
 /// term arrays, as a loop without branches or reductions that the compiler
-/// vectorises (each pair independent of the others).
-template <int D, class T, class Models, class Kernel>
+/// vectorises (each pair independent of the others). Terms: a's (AOnly);
+/// a's and b's diffusion term (Both: term D + 3, from reversed_pair_input;
+/// b's other terms follow from a's, see there); or b's alone (BOnly: a is a
+/// boundary particle, b fluid, whose terms take a's place).
+enum class PairSides { AOnly, Both, BOnly };
+template <int D, class T, class Models, class Kernel, PairSides Sides = PairSides::AOnly>
 #if defined(__GNUC__)
 __attribute__((always_inline))  // into each instruction-set clone of rates_simd.cpp
 #endif
@@ -282,6 +316,7 @@ inline void fluid_pair_block(const PairConstants<D, T>& constants, const Kernel&
   // Local copies: the compiler then knows no store in the loop changes them.
   const PairConstants<D, T> c = constants;
   const Kernel w = kernel;
+  const T rho_a = blk.rho_a;
   for (std::uint32_t k = 0; k < mp; ++k) {
     PairInput<D, T> in;
     for (int d = 0; d < D; ++d) {
@@ -296,13 +331,25 @@ inline void fluid_pair_block(const PairConstants<D, T>& constants, const Kernel&
     in.sound_sum = blk.sound_sum[k];
     const bool j_fluid = blk.fluid[k] != 0;
     const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
-    const FluidPairTerms<D, T> t = fluid_pair_terms<D, true, Models>(
-        c, w.gradient_factor(std::sqrt(in.r2)), in, mass_b, j_fluid);
+    const T gradient_factor = w.gradient_factor(std::sqrt(in.r2));
+    // BOnly: b's terms from its boundary neighbour a (mass_bound).
+    const FluidPairTerms<D, T> t =
+        Sides == PairSides::BOnly
+            ? fluid_pair_terms<D, true, Models>(c, gradient_factor, reversed_pair_input(in, rho_a),
+                                                c.mass_bound, false)
+            : fluid_pair_terms<D, true, Models>(c, gradient_factor, in, mass_b, j_fluid);
     const Vec<D, T> dv = t.pressure_viscous + t.laminar;
     for (int d = 0; d < D; ++d) blk.term[d][k] = dv[d];
     blk.term[D][k] = t.continuity;
     blk.term[D + 1][k] = t.diffusion;
     blk.term[D + 2][k] = t.abs_mu;
+    if constexpr (Sides == PairSides::Both) {
+      // a is fluid (mass_fluid); only the diffusion is used (the rest is
+      // dead code to the compiler).
+      blk.term[D + 3][k] = fluid_pair_terms<D, true, Models>(
+                               c, gradient_factor, reversed_pair_input(in, rho_a), c.mass_fluid, j_fluid)
+                               .diffusion;
+    }
   }
 }
 
@@ -387,6 +434,75 @@ const char* fluid_pairs_instruction_set();
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_FLUID_PAIRS)
 #undef DAMSPH_DECLARE_FLUID_PAIRS
 
+/// Whether the vectorised pair loop (fluid_pair_block) computes the pair
+/// terms of params: it needs the hydrostatic term's series to hold for every
+/// pair (true unless c0 is tiny), and the artificial viscosity (with the
+/// laminar one add_fluid_pair sums its two acceleration terms one after the
+/// other; the vectorised loop would add their sum). Otherwise the pairs run
+/// one by one.
+template <int D>
+inline bool pair_block_applies(const PhysicsParams<D>& params) {
+  return params.viscosity == ViscosityModel::Artificial &&
+         (params.diffusion == DensityDiffusion::None ||
+          params.diffusion == DensityDiffusion::MolteniColagrossi ||
+          hydrostatic_series_valid(params.gravity, 2 * params.h, params.eos));
+}
+
+/// What the fast loops do first: the equation of state (in double, stored in
+/// T), the per-axis copies of the positions, and one bit per cell for the
+/// cells that hold fluid (64 per word, + 1 word: any_fluid_cell may read the
+/// word after the last).
+template <int D, class T>
+void prepare_fast_rates(const ParticleArrays<D>& p, const CellGrid<D>& grid, const TaitEos& eos,
+                        FastRatesScratch<D>& scratch, DerivedFields<D, T>& d) {
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Real rho = p.density[i];
+    d.sound_speed[i] = static_cast<T>(eos.sound_speed(rho));
+    d.pressure_term[i] = static_cast<T>(eos.pressure(rho) / (rho * rho));
+    for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
+  }
+  const ParticleKind* kind = p.kind.data();
+  const std::uint32_t* begin = grid.begin.data();
+  const std::int64_t cells = grid.shape.cell_count();
+  const std::int64_t words = cells / 64 + 2;
+  scratch.fluid_cells.resize(static_cast<std::size_t>(words));
+  std::uint64_t* bits = scratch.fluid_cells.data();
+#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
+  for (std::int64_t w = 0; w < words; ++w) {
+    std::uint64_t v = 0;
+    for (std::int64_t cell = 64 * w; cell < std::min(64 * w + 64, cells); ++cell)
+      for (std::uint32_t j = begin[cell]; j < begin[cell + 1]; ++j)
+        if (is_fluid(kind, j)) {
+          v |= std::uint64_t(1) << (cell - 64 * w);
+          break;
+        }
+    bits[w] = v;
+  }
+}
+
+/// add_boundary_pair of boundary particle a (at ri, velocity va) with each of
+/// its m listed fluid neighbours (their mirror images when mirrored), in list
+/// order; visit(j) for each.
+template <int D, class T, class Kernel, class Visit>
+inline void sum_boundary_pairs(const PairConstants<D, T>& c, const Kernel& kernel, const Vec<D>& ri,
+                               const Vec<D>& va, const std::uint32_t* nb, std::uint32_t m,
+                               bool mirrored, const Vec<D>* position, const Vec<D>* velocity,
+                               Rates<D>& rates, Visit&& visit) {
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t j = nb[k];
+    Vec<D> xj, vj;
+    neighbour_image(position, velocity, j, mirrored, xj, vj);
+    const Vec<D, T> rab = vec_cast<T>(ri - xj);
+    const T r2 = norm2(rab);
+    add_boundary_pair(c, kernel.gradient_factor(std::sqrt(r2)), rab, r2, vec_cast<T>(va - vj),
+                      c.mass_fluid, rates);
+    visit(j);
+  }
+}
+
 template <int D, class Kernel>
 RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
                                const PhysicsParams<D>& params, const Kernel& kernel,
@@ -399,40 +515,11 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const RowFilter<D> vector_filter = row_filter<D>(simd);
   const RowToBlock<D> fused_rows = row_to_block<D>(simd);
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
-  for (int a = 0; a < D; ++a) scratch.coordinate[a].resize(p.size());
-  const TaitEos& eos = params.eos;
   // The derived fields in T (ParticleArrays::use_derived of it first).
   DerivedFields<D, T>& d = p.template derived<T>();
-  // The equation of state (in double, stored in T) and the per-axis copies
-  // of the positions.
-#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
-  for (std::int64_t i = 0; i < n; ++i) {
-    const Real rho = p.density[i];
-    d.sound_speed[i] = static_cast<T>(eos.sound_speed(rho));
-    d.pressure_term[i] = static_cast<T>(eos.pressure(rho) / (rho * rho));
-    for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
-  }
+  prepare_fast_rates(p, grid, params.eos, scratch, d);
   const ParticleKind* kind = p.kind.data();
   const std::uint32_t* begin = grid.begin.data();
-  {
-    // The cells that hold fluid, 64 per word (+ 1 word: any_fluid_cell may
-    // read the word after the last).
-    const std::int64_t cells = grid.shape.cell_count();
-    const std::int64_t words = cells / 64 + 2;
-    scratch.fluid_cells.resize(static_cast<std::size_t>(words));
-    std::uint64_t* bits = scratch.fluid_cells.data();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
-    for (std::int64_t w = 0; w < words; ++w) {
-      std::uint64_t v = 0;
-      for (std::int64_t cell = 64 * w; cell < std::min(64 * w + 64, cells); ++cell)
-        for (std::uint32_t j = begin[cell]; j < begin[cell + 1]; ++j)
-          if (is_fluid(kind, j)) {
-            v |= std::uint64_t(1) << (cell - 64 * w);
-            break;
-          }
-      bits[w] = v;
-    }
-  }
 
   const Real support2 = 4 * params.h * params.h;
   const Vec<D>* position = p.position.data();
@@ -455,15 +542,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   sources.kind = kind;
   sources.size = size;
 
-  // The vectorised pair loop needs the hydrostatic term's series to hold for
-  // every pair (true unless c0 is tiny); otherwise the pairs run one by one.
-  // (With the laminar viscosity add_fluid_pair sums its two acceleration
-  // terms one after the other; the vectorised loop would add their sum.)
-  const bool vectorised =
-      vectorise && params.viscosity == ViscosityModel::Artificial &&
-      (params.diffusion == DensityDiffusion::None ||
-                    params.diffusion == DensityDiffusion::MolteniColagrossi ||
-                    hydrostatic_series_valid(params.gravity, 2 * params.h, params.eos));
+  const bool vectorised = vectorise && pair_block_applies(params);
   Real min_force_dt = 1e30, min_courant_dt = 1e30, max_acc = 0;
   std::int64_t non_finite = -1;
 #pragma omp parallel if (n >= kMinParallelSize / 4)
@@ -511,15 +590,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
                            rates);
           }
         } else {
-          for (std::uint32_t k = 0; k < m; ++k) {
-            const std::uint32_t j = nb[k];
-            Vec<D> xj, vj;
-            neighbour_image(position, velocity, j, mirrored, xj, vj);
-            const Vec<D, T> rab = vec_cast<T>(ri - xj);
-            const T r2 = norm2(rab);
-            add_boundary_pair(c, kernel.gradient_factor(std::sqrt(r2)), rab, r2,
-                              vec_cast<T>(a.velocity - vj), c.mass_fluid, rates);
-          }
+          sum_boundary_pairs(c, kernel, ri, a.velocity, nb, m, mirrored, position, velocity, rates,
+                             [](std::uint32_t) {});
         }
       };
       bool done = false;  // the pairs summed by the fused path

@@ -3,6 +3,7 @@
 // clone the running CPU supports), so the default build runs everywhere and
 // still uses AVX2 / AVX-512 where they exist.
 #include "backends/cpu/rates_fast.hpp"
+#include "backends/cpu/rates_pair_once.hpp"
 
 #include <atomic>
 #include <stdexcept>
@@ -47,6 +48,24 @@ const char* fluid_pairs_instruction_set() {
 }
 
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS)
+
+#define DAMSPH_FLUID_PAIRS_ONCE(D, KERNEL, T)                                                      \
+  DAMSPH_SIMD_CLONES void fluid_pairs_once_dispatch(                                               \
+      const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,                                    \
+      fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, Real sound_a, bool drop_a,    \
+      const fast_rates_detail::PairOnceTargets<D, T>* to, fast_rates_detail::PairOnceSums<D>& own) { \
+    fast_rates_detail::fluid_pairs_once<D, T>(c, kernel, blk, m, sound_a, drop_a, to, own);        \
+  }
+DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS_ONCE)
+
+#define DAMSPH_BOUNDARY_PAIRS_ONCE(D, KERNEL, T)                                                   \
+  DAMSPH_SIMD_CLONES void boundary_pairs_once_dispatch(                                            \
+      const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,                                    \
+      fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m,                               \
+      const fast_rates_detail::PairOnceTargets<D, T>& to, Real& max_sound_mu) {                    \
+    fast_rates_detail::boundary_pairs_once<D, T>(c, kernel, blk, m, to, max_sound_mu);             \
+  }
+DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_BOUNDARY_PAIRS_ONCE)
 
 
 namespace fast_rates_detail {
@@ -110,7 +129,7 @@ inline unsigned fluid_bits(const ParticleKind* kind, std::uint32_t k, std::uint3
 template <int D>
 __attribute__((target("avx512f,avx512vl"))) std::uint32_t filter_row_avx512(
     const Vec<D>& x, const Real* const* coordinate, const ParticleKind* kind, std::uint32_t size,
-    bool fluid_only, bool mirrored, Real support2, std::uint32_t b, std::uint32_t e,
+    KindSelect kinds, bool mirrored, Real support2, std::uint32_t b, std::uint32_t e,
     std::uint32_t* list, std::uint32_t m) {
   const __m512d x0 = _mm512_set1_pd(x[0]), x1 = _mm512_set1_pd(x[1]);
   const __m512d x2 = _mm512_set1_pd(D == 3 ? x[2] : 0.0);
@@ -135,7 +154,7 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t filter_row_avx512(
     unsigned keep = _mm512_mask_cmp_pd_mask(live, r2, limit, _CMP_LT_OQ) &
                     _mm512_cmp_pd_mask(r2, zero, _CMP_NEQ_OQ);
     // Past e the kinds are other particles', masked out by live above.
-    if (fluid_only) keep &= fluid_bits(kind, k, size, 8);
+    if (kinds == KindSelect::Fluid) keep &= fluid_bits(kind, k, size, 8);
     const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
     _mm256_mask_compressstoreu_epi32(list + m, static_cast<__mmask8>(keep), index);
     m += static_cast<std::uint32_t>(__builtin_popcount(keep));
@@ -155,7 +174,7 @@ __attribute__((target("avx512f,avx512vl"))) inline void append_kept(float* field
 // and tests as filter_row (so the same candidates, in order), and each kept
 // pair's fields formed as fill_block forms them (the same operations on the
 // same doubles, then rounded to float), so the block is the same.
-template <int D>
+template <int D, bool Indexed>
 __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     const Vec<D>& x, const PairSide<D>& a, const RowSources<D>& src, bool mirrored, Real support2,
     std::uint32_t b, std::uint32_t e, NeighbourBlock<D, float>& blk, std::uint32_t m) {
@@ -185,7 +204,9 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
   const std::uint32_t size = src.size;
   float *rho_b = blk.rho_b, *rho_diff = blk.rho_diff, *rho_sum = blk.rho_sum;
   float *pressure_sum = blk.pressure_sum, *sound_sum = blk.sound_sum, *fluid_out = blk.fluid;
+  std::uint32_t* index_out = blk.index;
   const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (std::uint32_t k = b; k < e; k += 8) {
     const std::uint32_t left = e - k;
     const __mmask8 live = left >= 8 ? __mmask8(0xff) : __mmask8((1u << left) - 1u);
@@ -222,6 +243,10 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     // The 8 kinds as 1.0f for fluid, else 0.0f.
     const __m256 fluid = _mm256_maskz_mov_ps(static_cast<__mmask8>(fluid_bits(kind, k, size, 8)), one);
     _mm256_storeu_ps(fluid_out + m, _mm256_maskz_compress_ps(keep, fluid));
+    if constexpr (Indexed) {
+      const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(index_out + m), _mm256_maskz_compress_epi32(keep, index));
+    }
     m += static_cast<std::uint32_t>(__builtin_popcount(keep));
   }
   return m;
@@ -305,7 +330,7 @@ DAMSPH_AVX2 inline unsigned within_support(__m256d r2, __m256d limit, unsigned l
 template <int D>
 DAMSPH_AVX2 std::uint32_t filter_row_avx2(const Vec<D>& x, const Real* const* coordinate,
                                           const ParticleKind* kind, std::uint32_t size,
-                                          bool fluid_only, bool mirrored,
+                                          KindSelect kinds, bool mirrored,
                                           Real support2, std::uint32_t b, std::uint32_t e,
                                           std::uint32_t* list, std::uint32_t m) {
   __m256d xa[D];
@@ -319,7 +344,7 @@ DAMSPH_AVX2 std::uint32_t filter_row_avx2(const Vec<D>& x, const Real* const* co
     __m256d d[D];
     const __m256d r2 = distance2_avx2<D>(xa, sign, coordinate, k, left, d);
     unsigned keep = within_support(r2, limit, live_bits);
-    if (fluid_only) keep &= fluid_bits(kind, k, size, 4);
+    if (kinds == KindSelect::Fluid) keep &= fluid_bits(kind, k, size, 4);
     const __m128i index = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), lane);
     const __m128 packed = _mm_permutevar_ps(_mm_castsi128_ps(index), compress4_permutation(keep));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(list + m), _mm_castps_si128(packed));
@@ -378,7 +403,7 @@ DAMSPH_AVX2 inline void append_kept8(float* field, std::uint32_t m, __m256i perm
 
 // The pointers and broadcast values of row_to_block_avx2, as locals (the
 // intrinsics' stores may alias anything: see row_to_block_avx512).
-template <int D>
+template <int D, bool Indexed>
 struct RowToBlockAvx2 {
   __m256d sign, limit, xa[D], va[D], rho_a, pt_a, c_a;
   const Real* coordinate[D];
@@ -388,6 +413,7 @@ struct RowToBlockAvx2 {
   const ParticleKind* kind;
   std::uint32_t size;
   float *rab[D], *vab[D], *rho_b, *rho_diff, *rho_sum, *pressure_sum, *sound_sum, *fluid;
+  std::uint32_t* index;
 
   // The 8 candidates from k (`left` of them in the row) appended at m.
   template <bool Whole>
@@ -429,6 +455,11 @@ struct RowToBlockAvx2 {
     const __m256i is_fluid = _mm256_cvtepi8_epi32(fluid_bytes(kind, k, size, 8));
     const __m256 flags = _mm256_and_ps(_mm256_castsi256_ps(is_fluid), _mm256_set1_ps(1.0f));
     _mm256_storeu_ps(fluid + m, _mm256_permutevar8x32_ps(flags, perm));
+    if constexpr (Indexed) {
+      const __m256i j = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)),
+                                         _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + m), _mm256_permutevar8x32_epi32(j, perm));
+    }
     return m + static_cast<std::uint32_t>(__builtin_popcount(keep));
   }
 };
@@ -440,12 +471,12 @@ struct RowToBlockAvx2 {
 // (rare, so the branch is predicted), the others are appended without a
 // branch. Groups that lie inside the arrays (all but near the end of
 // them) are read with whole loads, the others with masked ones.
-template <int D>
+template <int D, bool Indexed>
 DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& a,
                                             const RowSources<D>& src, bool mirrored, Real support2,
                                             std::uint32_t b, std::uint32_t e,
                                             NeighbourBlock<D, float>& blk, std::uint32_t m) {
-  RowToBlockAvx2<D> r;
+  RowToBlockAvx2<D, Indexed> r;
   r.sign = _mm256_set1_pd(D == 3 && mirrored ? -1.0 : 1.0);
   r.limit = _mm256_set1_pd(support2);
   for (int c = 0; c < D; ++c) {
@@ -470,6 +501,7 @@ DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& 
   r.pressure_sum = blk.pressure_sum;
   r.sound_sum = blk.sound_sum;
   r.fluid = blk.fluid;
+  r.index = blk.index;
   const std::uint32_t size = src.size;
   for (std::uint32_t k = b; k < e; k += 8)
     m = k + 8 <= size ? r.template group<true>(k, e - k, m) : r.template group<false>(k, e - k, m);
@@ -504,10 +536,10 @@ RowFilter<D> row_filter(RowSimd s) {
   }
 }
 template <int D>
-RowToBlock<D> row_to_block(RowSimd s) {
+RowToBlock<D> row_to_block(RowSimd s, bool indexed) {
   switch (s) {
-    case RowSimd::Avx512: return &row_to_block_avx512<D>;
-    case RowSimd::Avx2: return &row_to_block_avx2<D>;
+    case RowSimd::Avx512: return indexed ? &row_to_block_avx512<D, true> : &row_to_block_avx512<D, false>;
+    case RowSimd::Avx2: return indexed ? &row_to_block_avx2<D, true> : &row_to_block_avx2<D, false>;
     default: return nullptr;
   }
 }
@@ -518,15 +550,15 @@ RowFilter<D> row_filter(RowSimd) {
   return nullptr;
 }
 template <int D>
-RowToBlock<D> row_to_block(RowSimd) {
+RowToBlock<D> row_to_block(RowSimd, bool) {
   return nullptr;
 }
 #endif
 
 template RowFilter<2> row_filter<2>(RowSimd);
 template RowFilter<3> row_filter<3>(RowSimd);
-template RowToBlock<2> row_to_block<2>(RowSimd);
-template RowToBlock<3> row_to_block<3>(RowSimd);
+template RowToBlock<2> row_to_block<2>(RowSimd, bool);
+template RowToBlock<3> row_to_block<3>(RowSimd, bool);
 
 const char* row_simd_name(RowSimd s) {
   switch (s) {

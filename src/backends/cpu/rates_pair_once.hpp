@@ -1,0 +1,447 @@
+// The pair-once CPU force loop (the default): each pair of particles is
+// evaluated once, by the first of the two in sorted order, and its terms go
+// to both.
+// Newton's third law holds pair by pair in the pair functions: seen from b
+// (reversed_pair_input, src/physics/interaction.hpp) the pressure and
+// viscous term is exactly -a's and the continuity term exactly a's (equal
+// fluid masses); only b's density diffusion term is evaluated apart (m_a /
+// rho_a and the hydrostatic difference of r_ba). So half the candidates
+// are tested and half the pair terms computed, for the price of writing
+// b's terms to memory ("scatter").
+//
+// An evaluation runs in three phases in one parallel region:
+//  A. every boundary particle gathers its fluid neighbours (its density
+//     rate is the gather loops' to the last bit where it has not left its
+//     sorted cell), marks them as having a boundary neighbour (1 bit per
+//     particle: their density diffusion is dropped, fluid_density_rate), and
+//     adds to the accumulators of those after it in sorted order their terms
+//     from it;
+//  B. every fluid particle a evaluates its pairs with the particles after it
+//     in sorted order (the candidate rows around its cell, cut to j > a:
+//     half of them), adding its own terms to its sums and a fluid b's to
+//     b's accumulators (a boundary b's own rate is A's), and gathers its
+//     mirror images in y = 0 without scattering (b's mirror pass gathers
+//     the same pair). So each pair is evaluated once: a fluid pair and a
+//     (boundary, later fluid) pair here or in A, a (fluid, later boundary)
+//     pair by the fluid particle.
+//  Both scatter race-free without atomics: tiles of 2 reach cells per axis,
+//  processed in 2^D colours, one colour at a time; a particle writes only
+//  to particles within reach cells of its own, so two tiles of one colour
+//  never write to the same particle. The candidate rows are those of the
+//  particle's sorted cell (not of its current position, which may have
+//  moved since the sort), so the pair relation is symmetric and the writes
+//  stay within reach;
+//  C. each fluid particle's sums become its rates (gravity added), and the
+//     time step's reductions.
+// Every particle's accumulators receive their terms in a fixed order (per
+// colour, from the one tile that may write them, in that tile's order), so
+// the rates do not depend on the number of threads. They differ from the
+// gather loops' in the order of the sums, and the scattered terms are summed
+// in the derived fields' scalar (float in mixed precision: DualSPHysics sums
+// in float throughout) rather than in double: tests/test_cpu_pair_once.cpp
+// and FastLoop.PairOnceMixedRun* bound the difference. The time step is the gather loops' to the last
+// bit: min_a h / (c_a + max_b |mu_ab|) = h / max over pairs of (c + |mu|),
+// by the monotonicity of rounding, with |mu_ab| = |mu_ba| exactly.
+// Memory: 1 bit per particle; the accumulators are the derived fields'
+// acceleration and density rate.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "backends/cpu/rates_fast.hpp"
+
+namespace damsph {
+namespace fast_rates_detail {
+
+/// Where the pair-once loop adds b's terms (fluid b only), and what it reads
+/// of b for them.
+template <int D, class T>
+struct PairOnceTargets {
+  Vec<D, T>* acceleration;              // b's sums (zeroed before the loop)
+  T* density_rate;
+  const T* sound;                       // c_b, for the time step
+  const std::uint64_t* near_boundary;   // bit b: b has a boundary neighbour
+  bool drop_near_boundary;              // then b's diffusion is dropped
+};
+
+/// Particle a's own sums over its pairs, and the largest c + |mu| of the
+/// pairs it evaluated (for a and for b).
+template <int D>
+struct PairOnceSums {
+  Vec<D> acceleration;
+  Real density_rate;
+  Real max_sound_mu;
+};
+
+inline bool bit_set(const std::uint64_t* bits, std::uint32_t j) {
+  return (bits[j >> 6] >> (j & 63)) & 1u;
+}
+
+/// The m pairs of blk: the terms vectorised (fluid_pair_block, with b's
+/// diffusion when scattering), a's summed in double into own (its diffusion
+/// left out when drop_a), b's added to b's accumulators in T when `to` is
+/// not null and b is fluid.
+template <int D, class T, class Kernel>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
+                             NeighbourBlock<D, T>& blk, std::uint32_t m, Real sound_a, bool drop_a,
+                             const PairOnceTargets<D, T>* to, PairOnceSums<D>& own) {
+  constexpr ViscosityModel kArtificial = ViscosityModel::Artificial;
+  using None = FixedModels<kArtificial, DensityDiffusion::None>;
+  using Molteni = FixedModels<kArtificial, DensityDiffusion::MolteniColagrossi>;
+  using Fourtakas = FixedModels<kArtificial, DensityDiffusion::Fourtakas>;
+  const std::uint32_t mp = NeighbourBlock<D, T>::padded(m);
+  const bool both = to != nullptr;
+  switch (c.diffusion) {
+    case DensityDiffusion::None:
+      both ? fluid_pair_block<D, T, None, Kernel, PairSides::Both>(c, kernel, blk, mp)
+           : fluid_pair_block<D, T, None, Kernel>(c, kernel, blk, mp);
+      break;
+    case DensityDiffusion::MolteniColagrossi:
+      both ? fluid_pair_block<D, T, Molteni, Kernel, PairSides::Both>(c, kernel, blk, mp)
+           : fluid_pair_block<D, T, Molteni, Kernel>(c, kernel, blk, mp);
+      break;
+    default:  // the two Fourtakas variants differ only in the drop
+      both ? fluid_pair_block<D, T, Fourtakas, Kernel, PairSides::Both>(c, kernel, blk, mp)
+           : fluid_pair_block<D, T, Fourtakas, Kernel>(c, kernel, blk, mp);
+      break;
+  }
+  // a's sums in kSums partial sums of double (pair k into sum k mod kSums),
+  // which vectorise, combined in a fixed order: the same result from every
+  // instruction-set clone. The padding pairs' terms are zeroed first.
+  for (int r = 0; r < D + 3; ++r)
+    for (std::uint32_t k = m; k < mp; ++k) blk.term[r][k] = T(0);
+  constexpr int kSums = 8;
+  static_assert(NeighbourBlock<D, T>::kLanes % kSums == 0, "blocks hold whole groups of sums");
+  Real sum[D + 1][kSums] = {};
+  T max_mu[kSums] = {};
+  const Real keep_a = drop_a ? Real(0) : Real(1);
+  for (std::uint32_t k = 0; k < mp; k += kSums)
+    for (int l = 0; l < kSums; ++l) {
+      for (int d = 0; d < D; ++d) sum[d][l] += Real(blk.term[d][k + l]);
+      sum[D][l] += Real(blk.term[D][k + l]) + keep_a * Real(blk.term[D + 1][k + l]);
+      max_mu[l] = std::max(max_mu[l], blk.term[D + 2][k + l]);
+    }
+  for (int d = 0; d <= D; ++d) {
+    const Real total = ((sum[d][0] + sum[d][1]) + (sum[d][2] + sum[d][3])) +
+                       ((sum[d][4] + sum[d][5]) + (sum[d][6] + sum[d][7]));
+    if (d < D)
+      own.acceleration[d] += total;
+    else
+      own.density_rate += total;
+  }
+  T mu_a = max_mu[0];
+  for (int l = 1; l < kSums; ++l) mu_a = std::max(mu_a, max_mu[l]);
+  // c_a + max |mu| = max (c_a + |mu|): rounding is monotone.
+  Real max_sound_mu = std::max(own.max_sound_mu, sound_a + Real(mu_a));
+  if (to != nullptr) {
+    Vec<D, T>* const acceleration = to->acceleration;
+    T* const rate = to->density_rate;
+    const T* const sound = to->sound;
+    const std::uint64_t* const near_boundary = to->near_boundary;
+    const bool drop = to->drop_near_boundary;
+    for (std::uint32_t k = 0; k < m; ++k) {
+      if (blk.fluid[k] == 0) continue;
+      const std::uint32_t j = blk.index[k];
+      for (int d = 0; d < D; ++d) acceleration[j][d] -= blk.term[d][k];
+      const T diffusion = drop && bit_set(near_boundary, j) ? T(0) : blk.term[D + 3][k];
+      rate[j] += blk.term[D][k] + diffusion;
+      max_sound_mu = std::max(max_sound_mu, Real(sound[j]) + Real(blk.term[D + 2][k]));
+    }
+  }
+  own.max_sound_mu = max_sound_mu;
+}
+
+/// The m pairs of blk of boundary particle a with fluid particles b: b's
+/// terms vectorised (fluid_pair_block, BOnly; no density diffusion from a
+/// boundary neighbour, so the model does not matter) and added to b's
+/// accumulators; max_sound_mu takes c_b + |mu|.
+template <int D, class T, class Kernel>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
+                                NeighbourBlock<D, T>& blk, std::uint32_t m,
+                                const PairOnceTargets<D, T>& to, Real& max_sound_mu) {
+  using Models = FixedModels<ViscosityModel::Artificial, DensityDiffusion::None>;
+  fluid_pair_block<D, T, Models, Kernel, PairSides::BOnly>(c, kernel, blk, NeighbourBlock<D, T>::padded(m));
+  Vec<D, T>* const acceleration = to.acceleration;
+  T* const rate = to.density_rate;
+  const T* const sound = to.sound;
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t j = blk.index[k];
+    for (int d = 0; d < D; ++d) acceleration[j][d] += blk.term[d][k];
+    rate[j] += blk.term[D][k];
+    max_sound_mu = std::max(max_sound_mu, Real(sound[j]) + Real(blk.term[D + 2][k]));
+  }
+}
+
+}  // namespace fast_rates_detail
+
+/// fluid_pairs_once compiled for each instruction set (rates_simd.cpp).
+#define DAMSPH_DECLARE_FLUID_PAIRS_ONCE(D, KERNEL, T)                                          \
+  void fluid_pairs_once_dispatch(const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,    \
+                                 fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, \
+                                 Real sound_a, bool drop_a,                                    \
+                                 const fast_rates_detail::PairOnceTargets<D, T>* to,           \
+                                 fast_rates_detail::PairOnceSums<D>& own);
+DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_FLUID_PAIRS_ONCE)
+#undef DAMSPH_DECLARE_FLUID_PAIRS_ONCE
+#define DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE(D, KERNEL, T)                                          \
+  void boundary_pairs_once_dispatch(const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,    \
+                                    fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, \
+                                    const fast_rates_detail::PairOnceTargets<D, T>& to,           \
+                                    Real& max_sound_mu);
+DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE)
+#undef DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE
+
+/// The tiles of 2 reach cells per axis of the grid, by colour (the parity
+/// of each tile coordinate: 2^D colours), each tile as its first cell's
+/// coordinates.
+template <int D>
+std::vector<std::vector<std::array<int, D>>> pair_once_tiles(const CellGridShape<D>& shape) {
+  const int side = 2 * shape.reach;
+  int tiles[D];
+  for (int a = 0; a < D; ++a) tiles[a] = (shape.dims[a] + side - 1) / side;
+  std::vector<std::vector<std::array<int, D>>> by_colour(std::size_t(1) << D);
+  std::array<int, D> t{};
+  while (true) {
+    int colour = 0;
+    std::array<int, D> first{};
+    for (int a = 0; a < D; ++a) {
+      colour |= (t[a] & 1) << a;
+      first[a] = t[a] * side;
+    }
+    by_colour[static_cast<std::size_t>(colour)].push_back(first);
+    int a = 0;
+    while (a < D && ++t[a] == tiles[a]) t[a++] = 0;
+    if (a == D) break;
+  }
+  return by_colour;
+}
+
+/// The pair-once loop (see the top of this file); requires
+/// pair_block_applies(params) (compute_rates_fast otherwise).
+template <int D, class Kernel>
+RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& grid,
+                                    const PhysicsParams<D>& params, const Kernel& kernel,
+                                    FastRatesScratch<D>& scratch) {
+  using namespace fast_rates_detail;
+  using T = typename Kernel::Scalar;
+  const PairConstants<D, T> c = pair_constants<T>(params);
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const RowSimd simd = row_simd();
+  const RowFilter<D> vector_filter = row_filter<D>(simd);
+  const RowToBlock<D> fused_rows = row_to_block<D>(simd, true);
+  const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
+  DerivedFields<D, T>& d = p.template derived<T>();
+  prepare_fast_rates(p, grid, params.eos, scratch, d);
+  scratch.near_boundary.assign(static_cast<std::size_t>(n / 64 + 1), 0);
+
+  const CellGridShape<D>& shape = grid.shape;
+  const ParticleKind* kind = p.kind.data();
+  const std::uint32_t* begin = grid.begin.data();
+  const Real support2 = 4 * params.h * params.h;
+  const Vec<D>* position = p.position.data();
+  const Vec<D>* velocity = p.velocity.data();
+  const Real* density = p.density.data();
+  const T* sound = d.sound_speed.data();
+  const T* pressure_term = d.pressure_term.data();
+  const std::uint64_t* fluid_cells = scratch.fluid_cells.data();
+  std::uint64_t* near_boundary = scratch.near_boundary.data();
+  const std::uint32_t size = static_cast<std::uint32_t>(p.size());
+  const Real* coordinate[D];
+  for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
+  RowSources<D> sources{};
+  for (int a = 0; a < D; ++a) sources.coordinate[a] = coordinate[a];
+  sources.velocity = velocity;
+  sources.density = density;
+  if constexpr (std::is_same_v<T, float>) {
+    sources.pressure_term = pressure_term;
+    sources.sound = sound;
+  }
+  sources.kind = kind;
+  sources.size = size;
+  const PairOnceTargets<D, T> targets{d.acceleration.data(), d.density_rate.data(), sound,
+                                      near_boundary,
+                                      params.diffusion != DensityDiffusion::FourtakasFull};
+  const auto tiles = pair_once_tiles<D>(shape);
+  const int side = 2 * shape.reach;
+
+  Real min_force_dt = 1e30, max_acc = 0, max_sound_mu = 0;
+  std::int64_t non_finite = -1;
+#pragma omp parallel if (n >= kMinParallelSize / 4)
+  {
+    static thread_local std::vector<std::uint32_t> list;
+    static thread_local NeighbourBlock<D, T> block;
+    static thread_local std::vector<Real> distance2;
+
+    // The accumulators start at zero.
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      d.acceleration[i] = Vec<D, T>::zero();
+      d.density_rate[i] = T(0);
+    }
+
+    constexpr std::uint32_t kChunk = NeighbourBlock<D, T>::kChunk;
+    // Calls visit(i, cell) for each particle of each tile of one colour,
+    // the tiles shared among the threads, a tile's cells in sorted order.
+    const auto for_each_in_colour = [&](const std::vector<std::array<int, D>>& colour,
+                                        const auto& visit) {
+#pragma omp for schedule(dynamic, 1) reduction(max : max_sound_mu, non_finite)
+      for (std::size_t t = 0; t < colour.size(); ++t) {
+        int lo[D], hi[D], cell[D];
+        for (int a = 0; a < D; ++a) {
+          lo[a] = colour[t][a];
+          hi[a] = std::min(lo[a] + side, shape.dims[a]);
+        }
+        const auto cells_of_row = [&] {
+          for (cell[0] = lo[0]; cell[0] < hi[0]; ++cell[0]) {
+            const std::int64_t ci = shape.linear(cell);
+            for (std::uint32_t i = begin[ci]; i < begin[ci + 1]; ++i) visit(i, cell, max_sound_mu, non_finite);
+          }
+        };
+        if constexpr (D == 2) {
+          for (cell[1] = lo[1]; cell[1] < hi[1]; ++cell[1]) cells_of_row();
+        } else {
+          for (cell[2] = lo[2]; cell[2] < hi[2]; ++cell[2])
+            for (cell[1] = lo[1]; cell[1] < hi[1]; ++cell[1]) cells_of_row();
+        }
+      }
+    };
+
+    // A: boundary particles: their own continuity over every fluid
+    // neighbour (gathered), the marks of those neighbours, and the terms of
+    // the fluid neighbours after them in sorted order (scattered; those
+    // before them gather the pair in B).
+    for (const auto& colour : tiles)
+      for_each_in_colour(colour, [&](std::uint32_t i, const int* cc, Real& max_mu_local,
+                                     std::int64_t& non_finite_local) {
+        if (is_fluid(kind, i)) return;
+        const Vec<D> ri = position[i];
+        Rates<D> rates = zero_rates<D>();
+        const auto mark = [&](std::uint32_t j) {
+          __atomic_fetch_or(&near_boundary[j >> 6], std::uint64_t(1) << (j & 63), __ATOMIC_RELAXED);
+        };
+        std::uint32_t m = 0;
+        for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
+          if (!any_fluid_cell(fluid_cells, first, last)) return;
+          m = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false, support2,
+                                       vector_filter, begin[first], begin[last], list, distance2, m);
+        });
+        sum_boundary_pairs(c, kernel, ri, velocity[i], list.data(), m, false, position, velocity,
+                           rates, mark);
+        // The neighbours after i (the list is in sorted order): their terms.
+        const std::uint32_t* after = std::upper_bound(list.data(), list.data() + m, i);
+        const std::uint32_t count = static_cast<std::uint32_t>(list.data() + m - after);
+        if (count > 0) {
+          const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
+          block.rho_a = static_cast<T>(a.density);
+          for (std::uint32_t k0 = 0; k0 < count; k0 += kChunk) {
+            const std::uint32_t len = std::min(count - k0, kChunk);
+            fill_block<D, T>(ri, a, after + k0, len, false, position, velocity, density, pressure_term,
+                             sound, kind, block);
+            boundary_pairs_once_dispatch(c, kernel, block, len, targets, max_mu_local);
+          }
+        }
+        if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
+          Vec<D> mirror_point = ri;
+          mirror_point[1] = -ri[1];
+          m = gather_neighbours<D>(shape, begin, ri, mirror_point, coordinate, kind, size,
+                                   fluid_cells, true, true, support2, vector_filter, list, distance2);
+          sum_boundary_pairs(c, kernel, ri, velocity[i], list.data(), m, true, position, velocity,
+                             rates, mark);
+        }
+        d.density_rate[i] = static_cast<T>(rates.density_rate);
+        if (!std::isfinite(rates.density_rate)) non_finite_local = std::max<std::int64_t>(non_finite_local, i);
+      });
+
+    // B: fluid particles: their pairs with the particles after them in
+    // sorted order (b's terms scattered to fluid b) and their mirror images
+    // in y = 0 (gathered: b's mirror pass gathers the same pair).
+    for (const auto& colour : tiles)
+      for_each_in_colour(colour, [&](std::uint32_t i, const int* cc, Real& max_mu_local, std::int64_t&) {
+        if (!is_fluid(kind, i)) return;
+        const Vec<D> ri = position[i];
+        const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
+        block.rho_a = static_cast<T>(a.density);
+        const bool drop_a = targets.drop_near_boundary && bit_set(near_boundary, i);
+        PairOnceSums<D> own{Vec<D>::zero(), 0, max_mu_local};
+        std::uint32_t m = 0;
+        const auto sum_block = [&](bool scatter) {
+          pad_block(block, m);
+          fluid_pairs_once_dispatch(c, kernel, block, m, Real(sound[i]), drop_a,
+                                    scatter ? &targets : nullptr, own);
+          m = 0;
+        };
+        // Appends the pairs of i with the candidates [b, e) to the block
+        // (summed whenever it may not hold more).
+        const auto append = [&](std::uint32_t b, std::uint32_t e, bool mirrored, bool scatter) {
+          while (b < e) {
+            const std::uint32_t len = std::min(e - b, kChunk - 8);
+            if (m + len + 8 > kChunk) sum_block(scatter);
+            if constexpr (std::is_same_v<T, float>) {
+              if (fused) {
+                m = fused_rows(ri, a, sources, mirrored, support2, b, b + len, block, m);
+                b += len;
+                continue;
+              }
+            }
+            const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Any,
+                                                             mirrored, support2, vector_filter, b,
+                                                             b + len, list, distance2, 0);
+            fill_block<D, T>(ri, a, list.data(), k, mirrored, position, velocity, density,
+                             pressure_term, sound, kind, block, m);
+            m += k;
+            b += len;
+          }
+        };
+        for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
+          append(std::max(begin[first], i + 1), begin[last], false, true);
+        });
+        sum_block(true);
+        if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
+          Vec<D> mirror_point = ri;
+          mirror_point[1] = -ri[1];
+          for_each_candidate_row<D>(shape, begin, mirror_point,
+                                    [&](std::uint32_t b, std::uint32_t e) { append(b, e, true, false); });
+          sum_block(false);
+        }
+        for (int k = 0; k < D; ++k)
+          d.acceleration[i][k] = static_cast<T>(Real(d.acceleration[i][k]) + own.acceleration[k]);
+        d.density_rate[i] = static_cast<T>(Real(d.density_rate[i]) + own.density_rate);
+        max_mu_local = own.max_sound_mu;
+      });
+
+    // C: the fluid particles' rates and the time step's reductions.
+#pragma omp for schedule(static) reduction(min : min_force_dt) \
+    reduction(max : max_acc, non_finite, max_sound_mu)
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (!is_fluid(kind, static_cast<std::uint32_t>(i))) continue;
+      const Vec<D> acc = vec_cast<Real>(d.acceleration[i]) + params.gravity;
+      d.acceleration[i] = vec_cast<T>(acc);
+      const Real acc_mag = norm(acc);
+      const Real density_rate = Real(d.density_rate[i]);
+      if (!(std::isfinite(acc_mag) && std::isfinite(density_rate))) non_finite = i;
+      if (acc_mag > max_acc) max_acc = acc_mag;
+      const Real dtf = force_time_step(params.h, acc_mag);
+      if (dtf < min_force_dt) min_force_dt = dtf;
+      // A particle without neighbours: c + 0.
+      if (Real(sound[i]) > max_sound_mu) max_sound_mu = Real(sound[i]);
+    }
+  }
+  RateSummary s;
+  s.min_force_dt = min_force_dt;
+  s.min_courant_dt = max_sound_mu > 0 ? courant_viscous_time_step(params.h, max_sound_mu, 0) : 1e30;
+  s.max_acceleration = max_acc;
+  s.non_finite = non_finite;
+  return s;
+}
+
+}  // namespace damsph
