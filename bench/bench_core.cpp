@@ -41,7 +41,8 @@ Block make_block(int n) {
   return b;
 }
 
-/// Arguments: particles per axis, loop (0 fast, 1 ordered, 2 reference),
+/// Arguments: particles per axis, loop (0 fast, 1 ordered, 2 reference,
+/// 3 pair-once: `CpuForceLoop`),
 /// cells (1: of 2h, 3^3 searched; 2: of h, 5^3 searched, the solver's usual).
 void BM_ComputeRates(benchmark::State& state) {
   Block b = make_block(static_cast<int>(state.range(0)));
@@ -52,9 +53,9 @@ void BM_ComputeRates(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(backend.compute_rates(params));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(backend.size()));
 }
-BENCHMARK(BM_ComputeRates)->ArgsProduct({{24, 40}, {0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ComputeRates)->ArgsProduct({{24, 40}, {0, 1, 2, 3}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// The fast loop (cells of h) with each row filter: argument 1 is 0 scalar,
+/// The default loop (pair-once; cells of h) with each row filter: argument 1 is 0 scalar,
 /// 1 AVX2, 2 AVX-512 (`RowSimd`); one the CPU lacks is reported skipped.
 /// So an AVX-512 machine measures the AVX2 path too.
 void BM_ComputeRatesRowFilters(benchmark::State& state) {
