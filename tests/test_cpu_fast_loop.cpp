@@ -17,6 +17,7 @@
 #include "backends/cpu/cpu_backend.hpp"
 #include "backends/cpu/rates_fast.hpp"
 #include "case/case_reader.hpp"
+#include "fast_loop_support.hpp"
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
 #include "solver/physics_setup.hpp"
@@ -25,51 +26,9 @@
 namespace damsph {
 namespace {
 
-/// A jittered lattice of fluid over a floor of boundary particles with random
-/// velocities and densities, some of them within 2h of y = 0.
-template <int D>
-ParticleArrays<D> jittered_block(std::size_t per_axis, unsigned seed, Real dp) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<Real> u(-1, 1);
-  ParticleArrays<D> p;
-  std::size_t count = 1;
-  for (int a = 0; a < D; ++a) count *= per_axis;
-  p.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    std::size_t rest = k;
-    for (int a = 0; a < D; ++a) {
-      p.position[k][a] = dp * (Real(rest % per_axis) + 0.5) + 0.2 * dp * u(rng);
-      rest /= per_axis;
-      p.velocity[k][a] = 0.5 * u(rng);
-    }
-    const bool bottom = p.position[k][D - 1] < 1.5 * dp;
-    p.kind[k] = bottom ? ParticleKind::FixedBound : ParticleKind::Fluid;
-    if (bottom) p.velocity[k] = Vec<D>::zero();
-    p.density[k] = 1000 * (1 + 0.01 * u(rng));
-    p.id[k] = static_cast<std::uint32_t>(k);
-  }
-  return p;
-}
-
-/// Restores the fast loop's use of the fused rows and its row filters when a
-/// test ends (also when an assertion leaves it early).
-struct FusedRowsRestorer {
-  ~FusedRowsRestorer() {
-    fast_rates_detail::set_fused_rows_enabled(true);
-    fast_rates_detail::set_row_simd(fast_rates_detail::best_row_simd());
-  }
-};
-
-/// The row filters' instruction sets this CPU can run (scalar always), so
-/// that each is checked on a machine that has it (an AVX-512 machine runs
-/// the AVX2 ones too).
-std::vector<fast_rates_detail::RowSimd> supported_row_simd() {
-  using fast_rates_detail::RowSimd;
-  std::vector<RowSimd> out;
-  for (RowSimd s : {RowSimd::Scalar, RowSimd::Avx2, RowSimd::Avx512})
-    if (fast_rates_detail::row_simd_supported(s)) out.push_back(s);
-  return out;
-}
+using testing_support::FusedRowsRestorer;
+using testing_support::jittered_block;
+using testing_support::supported_row_simd;
 
 template <int D>
 void expect_same_rates(int kernel, int viscosity, int diffusion, bool mirror) {
@@ -315,19 +274,7 @@ TEST(FastLoop, DenseClusterEqualsReference) {
   s.kernel = 1;
   s.density_diffusion = 2;
   PhysicsParams<3> params = make_physics_params<3>(s);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<Real> u(0, 1);
-  ParticleArrays<3> initial;
-  initial.resize(700);
-  for (std::size_t k = 0; k < initial.size(); ++k) {
-    for (int a = 0; a < 3; ++a) {
-      initial.position[k][a] = s.h * (11.6 + 0.35 * u(rng));  // all in the cell (11, 11, 11) of h
-      initial.velocity[k][a] = u(rng) - 0.5;
-    }
-    initial.kind[k] = ParticleKind::Fluid;
-    initial.density[k] = 1000 * (1 + 0.01 * u(rng));
-    initial.id[k] = static_cast<std::uint32_t>(k);
-  }
+  const ParticleArrays<3> initial = testing_support::dense_cluster(s.h);
   const auto shape = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
   for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed})
     for (const fast_rates_detail::RowSimd simd : supported_row_simd())

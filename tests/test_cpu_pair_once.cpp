@@ -16,6 +16,7 @@
 #include "backends/cpu/cpu_backend.hpp"
 #include "backends/cpu/rates_fast.hpp"
 #include "case/case_reader.hpp"
+#include "fast_loop_support.hpp"
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
 #include "solver/physics_setup.hpp"
@@ -24,47 +25,9 @@
 namespace damsph {
 namespace {
 
-/// A jittered lattice of fluid over a floor and beside a wall of boundary
-/// particles, with random velocities and densities, some of it within 2h
-/// of y = 0 (the symmetry plane's mirror pass).
-template <int D>
-ParticleArrays<D> jittered_tank(std::size_t per_axis, unsigned seed, Real dp) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<Real> u(-1, 1);
-  ParticleArrays<D> p;
-  std::size_t count = 1;
-  for (int a = 0; a < D; ++a) count *= per_axis;
-  p.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    std::size_t rest = k;
-    for (int a = 0; a < D; ++a) {
-      p.position[k][a] = dp * (Real(rest % per_axis) + 0.5) + 0.2 * dp * u(rng);
-      rest /= per_axis;
-      p.velocity[k][a] = 0.5 * u(rng);
-    }
-    const bool wall = p.position[k][D - 1] < 1.5 * dp || p.position[k][0] < 1.5 * dp;
-    p.kind[k] = wall ? ParticleKind::FixedBound : ParticleKind::Fluid;
-    if (wall) p.velocity[k] = Vec<D>::zero();
-    p.density[k] = 1000 * (1 + 0.01 * u(rng));
-    p.id[k] = static_cast<std::uint32_t>(k);
-  }
-  return p;
-}
-
-struct LoopRestorer {
-  ~LoopRestorer() {
-    fast_rates_detail::set_fused_rows_enabled(true);
-    fast_rates_detail::set_row_simd(fast_rates_detail::best_row_simd());
-  }
-};
-
-std::vector<fast_rates_detail::RowSimd> supported_row_simd() {
-  using fast_rates_detail::RowSimd;
-  std::vector<RowSimd> out;
-  for (RowSimd s : {RowSimd::Scalar, RowSimd::Avx2, RowSimd::Avx512})
-    if (fast_rates_detail::row_simd_supported(s)) out.push_back(s);
-  return out;
-}
+using testing_support::FusedRowsRestorer;
+using testing_support::jittered_block;
+using testing_support::supported_row_simd;
 
 template <int D>
 PhysicsParams<D> params_for(int kernel, int diffusion, bool mirror, Real dp) {
@@ -119,6 +82,13 @@ Evaluated<D> evaluate(const ParticleArrays<D>& initial, const CellGridShape<D>& 
   return Evaluated<D>{backend.host_particles(), s};
 }
 
+/// The largest |acceleration| and |density rate| of the fluid particles.
+template <int D>
+std::pair<Real, Real> rate_scales(const ParticleArrays<D>& e) {
+  return {fluid_max(e, [&](std::size_t k) { return norm(e.acceleration_at(k)); }),
+          fluid_max(e, [&](std::size_t k) { return e.density_rate_at(k); })};
+}
+
 /// max over particles of |a - b| for the acceleration and the density rate
 /// (fluid particles; a boundary particle's density rate is checked apart).
 template <int D>
@@ -134,10 +104,10 @@ std::pair<Real, Real> max_differences(const ParticleArrays<D>& a, const Particle
 
 template <int D>
 void expect_rates_match_reference(int kernel, int diffusion, bool mirror) {
-  const LoopRestorer restore;
+  const FusedRowsRestorer restore;
   const Real dp = 0.01;
   PhysicsParams<D> params = params_for<D>(kernel, diffusion, mirror, dp);
-  const ParticleArrays<D> initial = jittered_tank<D>(D == 2 ? 50 : 14, 3, dp);
+  const ParticleArrays<D> initial = jittered_block<D>(D == 2 ? 50 : 14, 3, dp, true);
   Vec<D> lo, hi;
   for (int a = 0; a < D; ++a) {
     lo[a] = -0.05;
@@ -151,10 +121,11 @@ void expect_rates_match_reference(int kernel, int diffusion, bool mirror) {
     params.pair_precision = PairPrecision::Mixed;
     const Evaluated<D> mixed = evaluate(initial, shape, params, CpuForceLoop::Reference);
     const ParticleArrays<D>& e = exact.particles;
-    const Real acc_scale = fluid_max(e, [&](std::size_t k) { return norm(e.acceleration_at(k)); });
-    const Real rate_scale = fluid_max(e, [&](std::size_t k) { return e.density_rate_at(k); });
+    const std::pair<Real, Real> scales = rate_scales(e);
+    const Real acc_scale = scales.first, rate_scale = scales.second;
     // What the float pair terms alone cost (the gather loop in mixed precision).
-    const auto [mixed_da, mixed_dr] = max_differences(mixed.particles, e);
+    const std::pair<Real, Real> gather_error = max_differences(mixed.particles, e);
+    const Real mixed_da = gather_error.first, mixed_dr = gather_error.second;
     EXPECT_LT(mixed_da, kScatteredFloatSum * acc_scale);
     for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed}) {
       SCOPED_TRACE(precision == PairPrecision::Double ? "double pair terms" : "mixed pair terms");
@@ -162,12 +133,7 @@ void expect_rates_match_reference(int kernel, int diffusion, bool mirror) {
       const Evaluated<D>& reference = precision == PairPrecision::Double ? exact : mixed;
       bool first = true;
       Evaluated<D> first_result;
-      for (const fast_rates_detail::RowSimd simd : supported_row_simd())
-        for (bool fused : {true, false}) {
-          SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
-          SCOPED_TRACE(fused ? "fused rows" : "list and fill");
-          fast_rates_detail::set_row_simd(simd);
-          fast_rates_detail::set_fused_rows_enabled(fused);
+      testing_support::for_each_row_variant([&] {
           const Evaluated<D> once = evaluate(initial, shape, params, CpuForceLoop::PairOnce);
           const ParticleArrays<D>& a = once.particles;
           const ParticleArrays<D>& b = reference.particles;
@@ -209,14 +175,14 @@ void expect_rates_match_reference(int kernel, int diffusion, bool mirror) {
           if (first) {
             first_result = once;
             first = false;
-            continue;
+            return;
           }
           for (std::size_t k = 0; k < a.size(); ++k) {
             for (int c = 0; c < D; ++c)
               ASSERT_EQ(a.acceleration_at(k)[c], first_result.particles.acceleration_at(k)[c]) << "k " << k;
             ASSERT_EQ(a.density_rate_at(k), first_result.particles.density_rate_at(k)) << "k " << k;
           }
-        }
+      });
     }
   }
 }
@@ -234,37 +200,19 @@ TEST(PairOnceLoop, RatesMatchReference3DCubicNoDiffusionMirror) {
 /// than a neighbour block holds: the blocks are summed and scattered several
 /// times per particle), against the reference with the bounds above.
 TEST(PairOnceLoop, DenseClusterMatchesReference) {
-  const LoopRestorer restore;
+  const FusedRowsRestorer restore;
   PhysicsParams<3> params = params_for<3>(1, 2, false, 0.01);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<Real> u(0, 1);
-  ParticleArrays<3> initial;
-  initial.resize(700);
-  for (std::size_t k = 0; k < initial.size(); ++k) {
-    for (int a = 0; a < 3; ++a) {
-      initial.position[k][a] = params.h * (11.6 + 0.35 * u(rng));  // all in the cell (11, 11, 11) of h
-      initial.velocity[k][a] = u(rng) - 0.5;
-    }
-    initial.kind[k] = ParticleKind::Fluid;
-    initial.density[k] = 1000 * (1 + 0.01 * u(rng));
-    initial.id[k] = static_cast<std::uint32_t>(k);
-  }
+  const ParticleArrays<3> initial = testing_support::dense_cluster(params.h);
   const auto shape = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
   params.pair_precision = PairPrecision::Double;
   const Evaluated<3> exact = evaluate(initial, shape, params, CpuForceLoop::Reference);
   const Evaluated<3> once_double = evaluate(initial, shape, params, CpuForceLoop::PairOnce);
   params.pair_precision = PairPrecision::Mixed;
   const Evaluated<3> mixed = evaluate(initial, shape, params, CpuForceLoop::Reference);
-  for (const fast_rates_detail::RowSimd simd : supported_row_simd())
-    for (bool fused : {true, false}) {
-      SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
-      SCOPED_TRACE(fused ? "fused rows" : "list and fill");
-      fast_rates_detail::set_row_simd(simd);
-      fast_rates_detail::set_fused_rows_enabled(fused);
+  testing_support::for_each_row_variant([&] {
       const Evaluated<3> once_mixed = evaluate(initial, shape, params, CpuForceLoop::PairOnce);
       const ParticleArrays<3>& e = exact.particles;
-      const Real acc_scale = fluid_max(e, [&](std::size_t k) { return norm(e.acceleration_at(k)); });
-      const Real rate_scale = fluid_max(e, [&](std::size_t k) { return e.density_rate_at(k); });
+      const auto [acc_scale, rate_scale] = rate_scales(e);
       const auto [dd_a, dd_r] = max_differences(once_double.particles, e);
       EXPECT_LT(dd_a, 1e-12 * acc_scale);  // as above (700 terms: still a margin of ~30)
       EXPECT_LT(dd_r, 1e-12 * rate_scale);
@@ -278,7 +226,7 @@ TEST(PairOnceLoop, DenseClusterMatchesReference) {
       EXPECT_LT(once_r, kScatteredFloatSum * rate_scale);
       EXPECT_EQ(once_mixed.summary.min_courant_dt, mixed.summary.min_courant_dt);
       EXPECT_GT(acc_scale, 20.0);
-    }
+  });
 }
 
 /// Every particle's sums receive their terms in an order fixed by the tiles,
@@ -288,7 +236,7 @@ TEST(PairOnceLoop, SameRatesForAnyThreadCount) {
   for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed}) {
     PhysicsParams<3> params = params_for<3>(1, 2, true, dp);
     params.pair_precision = precision;
-    const ParticleArrays<3> initial = jittered_tank<3>(16, 7, dp);  // 4096 particles: a parallel loop
+    const ParticleArrays<3> initial = jittered_block<3>(16, 7, dp, true);  // 4096 particles: a parallel loop
     const auto shape = make_grid_shape<3>(Vec<3>{{-0.05, -0.05, -0.05}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);

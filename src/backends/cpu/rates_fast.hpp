@@ -483,6 +483,25 @@ void prepare_fast_rates(const ParticleArrays<D>& p, const CellGrid<D>& grid, con
   }
 }
 
+/// The fields the filter-and-fill reads (the derived ones only with float
+/// pair terms, the only ones it runs with).
+template <int D, class T>
+inline fast_rates_detail::RowSources<D> row_sources(const ParticleArrays<D>& p,
+                                                    const DerivedFields<D, T>& d,
+                                                    const FastRatesScratch<D>& scratch) {
+  fast_rates_detail::RowSources<D> sources{};
+  for (int a = 0; a < D; ++a) sources.coordinate[a] = scratch.coordinate[a].data();
+  sources.velocity = p.velocity.data();
+  sources.density = p.density.data();
+  if constexpr (std::is_same_v<T, float>) {
+    sources.pressure_term = d.pressure_term.data();
+    sources.sound = d.sound_speed.data();
+  }
+  sources.kind = p.kind.data();
+  sources.size = static_cast<std::uint32_t>(p.size());
+  return sources;
+}
+
 /// add_boundary_pair of boundary particle a (at ri, velocity va) with each of
 /// its m listed fluid neighbours (their mirror images when mirrored), in list
 /// order; visit(j) for each.
@@ -531,16 +550,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const std::uint32_t size = static_cast<std::uint32_t>(p.size());
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
-  RowSources<D> sources{};
-  for (int a = 0; a < D; ++a) sources.coordinate[a] = coordinate[a];
-  sources.velocity = velocity;
-  sources.density = density;
-  if constexpr (std::is_same_v<T, float>) {
-    sources.pressure_term = pressure_term;
-    sources.sound = sound;
-  }
-  sources.kind = kind;
-  sources.size = size;
+  const RowSources<D> sources = row_sources(p, d, scratch);
 
   const bool vectorised = vectorise && pair_block_applies(params);
   Real min_force_dt = 1e30, min_courant_dt = 1e30, max_acc = 0;

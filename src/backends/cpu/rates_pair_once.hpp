@@ -258,16 +258,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const std::uint32_t size = static_cast<std::uint32_t>(p.size());
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
-  RowSources<D> sources{};
-  for (int a = 0; a < D; ++a) sources.coordinate[a] = coordinate[a];
-  sources.velocity = velocity;
-  sources.density = density;
-  if constexpr (std::is_same_v<T, float>) {
-    sources.pressure_term = pressure_term;
-    sources.sound = sound;
-  }
-  sources.kind = kind;
-  sources.size = size;
+  const RowSources<D> sources = row_sources(p, d, scratch);
   const PairOnceTargets<D, T> targets{d.acceleration.data(), d.density_rate.data(), sound,
                                       near_boundary,
                                       params.diffusion != DensityDiffusion::FourtakasFull};
