@@ -1,6 +1,7 @@
 // The OpenMP CPU backend: particles in host memory, loops in parallel over
-// particles, deterministic for any thread count (gather form, fixed neighbour
-// order, min/max reductions only).
+// particles, deterministic for any thread count (fixed neighbour order and
+// order of every sum: gather form, or pair-once with tiles that fix which
+// thread's terms reach a particle in which order; min/max reductions only).
 #pragma once
 
 #include <vector>

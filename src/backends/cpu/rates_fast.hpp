@@ -41,8 +41,7 @@ inline bool is_fluid(const ParticleKind* kind, std::uint32_t j) { return kind[j]
 static_assert(static_cast<int>(ParticleKind::Fluid) == 0 && sizeof(ParticleKind) == 1,
               "the row filters read fluid as a zero byte of the kind array");
 
-/// Whether any of the cells [first, last) (at most 64) has its bit set
-/// (holds fluid, with FastRatesScratch::fluid_cells).
+/// Whether any of the cells [first, last) (at most 64) holds fluid.
 inline bool any_fluid_cell(const std::uint64_t* bits, std::int64_t first, std::int64_t last) {
   const int count = static_cast<int>(last - first);
   const std::int64_t word = first >> 6;
