@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -227,6 +228,26 @@ TEST(PairOnceLoop, DenseClusterMatchesReference) {
       EXPECT_EQ(once_mixed.summary.min_courant_dt, mixed.summary.min_courant_dt);
       EXPECT_GT(acc_scale, 20.0);
   });
+}
+
+/// A NaN density (a blow-up) reaches the rates of its particle and of its
+/// neighbours; the summary names the same particle as the gather loop's (the
+/// last one in sorted order with a non-finite rate), from threads' partial
+/// reductions across the loop's phases.
+TEST(PairOnceLoop, NonFiniteRatesAreReported) {
+  PhysicsParams<3> params = params_for<3>(1, 2, false, 0.01);
+  ParticleArrays<3> initial = jittered_block<3>(16, 7, 0.01, true);  // 4096 particles: a parallel loop
+  std::size_t victim = initial.size() / 2;
+  while (initial.kind[victim] != ParticleKind::Fluid) ++victim;
+  initial.density[victim] = std::numeric_limits<Real>::quiet_NaN();
+  const auto shape = make_grid_shape<3>(Vec<3>{{-0.05, -0.05, -0.05}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
+  for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed}) {
+    params.pair_precision = precision;
+    const Evaluated<3> once = evaluate(initial, shape, params, CpuForceLoop::PairOnce);
+    const Evaluated<3> reference = evaluate(initial, shape, params, CpuForceLoop::Reference);
+    EXPECT_GE(reference.summary.non_finite, 0);
+    EXPECT_EQ(once.summary.non_finite, reference.summary.non_finite);
+  }
 }
 
 /// Every particle's sums receive their terms in an order fixed by the tiles,
