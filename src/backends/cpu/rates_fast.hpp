@@ -244,6 +244,22 @@ struct NeighbourBlock {
   T rho_a;  // a's density in T (the pair-once loop's terms of b)
 };
 
+/// Feeds the candidates [b, e) to append(b', e', m), which appends their
+/// pairs to a block from m on and returns the new count, in pieces that fit
+/// the block with the 8 entries a vector append may write past the ones it
+/// keeps; calls flush() first whenever the next piece may not fit (flush
+/// sums the block and sets m to 0).
+template <std::uint32_t kChunk, class Flush, class Append>
+inline void append_in_pieces(std::uint32_t b, std::uint32_t e, std::uint32_t& m, Flush&& flush,
+                             Append&& append) {
+  while (b < e) {
+    const std::uint32_t len = std::min(e - b, kChunk - 8);
+    if (m + len + 8 > kChunk) flush();
+    m = append(b, b + len, m);
+    b += len;
+  }
+}
+
 /// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
 /// terms are computed and not summed (valid values: no division by zero).
 template <int D, class T>
@@ -618,12 +634,9 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
           };
           const auto rows_around = [&](const Vec<D>& point, bool mirrored) {
             for_each_candidate_row<D>(grid.shape, begin, point, [&](std::uint32_t b, std::uint32_t e) {
-              while (b < e) {
-                const std::uint32_t len = std::min(e - b, kChunk - 8);
-                if (m + len + 8 > kChunk) sum_block();
-                m = fused_rows(ri, a, sources, mirrored, support2, b, b + len, block, m);
-                b += len;
-              }
+              append_in_pieces<kChunk>(b, e, m, sum_block, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
+                return fused_rows(ri, a, sources, mirrored, support2, pb, pe, block, at);
+              });
             });
           };
           rows_around(ri, false);

@@ -68,13 +68,11 @@ struct PairOnceTargets {
   bool drop_near_boundary;              // then b's diffusion is dropped
 };
 
-/// Particle a's own sums over its pairs, and the largest c + |mu| of the
-/// pairs it evaluated (for a and for b).
+/// Particle a's own sums over its pairs.
 template <int D>
 struct PairOnceSums {
   Vec<D> acceleration;
   Real density_rate;
-  Real max_sound_mu;
 };
 
 inline bool bit_set(const std::uint64_t* bits, std::uint32_t j) {
@@ -84,14 +82,16 @@ inline bool bit_set(const std::uint64_t* bits, std::uint32_t j) {
 /// The m pairs of blk: the terms vectorised (fluid_pair_block, with b's
 /// diffusion when scattering), a's summed in double into own (its diffusion
 /// left out when drop_a), b's added to b's accumulators in T when `to` is
-/// not null and b is fluid.
+/// not null and b is fluid; max_sound_mu takes c + |mu| of a and of each
+/// such b.
 template <int D, class T, class Kernel>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
 inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
                              NeighbourBlock<D, T>& blk, std::uint32_t m, Real sound_a, bool drop_a,
-                             const PairOnceTargets<D, T>* to, PairOnceSums<D>& own) {
+                             const PairOnceTargets<D, T>* to, PairOnceSums<D>& own,
+                             Real& max_sound_mu) {
   constexpr ViscosityModel kArtificial = ViscosityModel::Artificial;
   using None = FixedModels<kArtificial, DensityDiffusion::None>;
   using Molteni = FixedModels<kArtificial, DensityDiffusion::MolteniColagrossi>;
@@ -139,7 +139,7 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   T mu_a = max_mu[0];
   for (int l = 1; l < kSums; ++l) mu_a = std::max(mu_a, max_mu[l]);
   // c_a + max |mu| = max (c_a + |mu|): rounding is monotone.
-  Real max_sound_mu = std::max(own.max_sound_mu, sound_a + Real(mu_a));
+  max_sound_mu = std::max(max_sound_mu, sound_a + Real(mu_a));
   if (to != nullptr) {
     Vec<D, T>* const acceleration = to->acceleration;
     T* const rate = to->density_rate;
@@ -155,7 +155,6 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
       max_sound_mu = std::max(max_sound_mu, Real(sound[j]) + Real(blk.term[D + 2][k]));
     }
   }
-  own.max_sound_mu = max_sound_mu;
 }
 
 /// The m pairs of blk of boundary particle a with fluid particles b: b's
@@ -190,7 +189,7 @@ inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kern
                                  fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, \
                                  Real sound_a, bool drop_a,                                    \
                                  const fast_rates_detail::PairOnceTargets<D, T>* to,           \
-                                 fast_rates_detail::PairOnceSums<D>& own);
+                                 fast_rates_detail::PairOnceSums<D>& own, Real& max_sound_mu);
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_FLUID_PAIRS_ONCE)
 #undef DAMSPH_DECLARE_FLUID_PAIRS_ONCE
 #define DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE(D, KERNEL, T)                                          \
@@ -363,35 +362,29 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
         block.rho_a = static_cast<T>(a.density);
         const bool drop_a = targets.drop_near_boundary && bit_set(near_boundary, i);
-        PairOnceSums<D> own{Vec<D>::zero(), 0, max_mu_local};
+        PairOnceSums<D> own{Vec<D>::zero(), 0};
         std::uint32_t m = 0;
         const auto sum_block = [&](bool scatter) {
           pad_block(block, m);
           fluid_pairs_once_dispatch(c, kernel, block, m, Real(sound[i]), drop_a,
-                                    scatter ? &targets : nullptr, own);
+                                    scatter ? &targets : nullptr, own, max_mu_local);
           m = 0;
         };
         // Appends the pairs of i with the candidates [b, e) to the block
         // (summed whenever it may not hold more).
         const auto append = [&](std::uint32_t b, std::uint32_t e, bool mirrored, bool scatter) {
-          while (b < e) {
-            const std::uint32_t len = std::min(e - b, kChunk - 8);
-            if (m + len + 8 > kChunk) sum_block(scatter);
+          append_in_pieces<kChunk>(b, e, m, [&] { sum_block(scatter); },
+                                   [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
             if constexpr (std::is_same_v<T, float>) {
-              if (fused) {
-                m = fused_rows(ri, a, sources, mirrored, support2, b, b + len, block, m);
-                b += len;
-                continue;
-              }
+              if (fused) return fused_rows(ri, a, sources, mirrored, support2, pb, pe, block, at);
             }
             const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Any,
-                                                             mirrored, support2, vector_filter, b,
-                                                             b + len, list, distance2, 0);
+                                                             mirrored, support2, vector_filter, pb, pe,
+                                                             list, distance2, 0);
             fill_block<D, T>(ri, a, list.data(), k, mirrored, position, velocity, density,
-                             pressure_term, sound, kind, block, m);
-            m += k;
-            b += len;
-          }
+                             pressure_term, sound, kind, block, at);
+            return at + k;
+          });
         };
         for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
           append(std::max(begin[first], i + 1), begin[last], false, true);
@@ -407,7 +400,6 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         for (int k = 0; k < D; ++k)
           d.acceleration[i][k] = static_cast<T>(Real(d.acceleration[i][k]) + own.acceleration[k]);
         d.density_rate[i] = static_cast<T>(Real(d.density_rate[i]) + own.density_rate);
-        max_mu_local = own.max_sound_mu;
       });
 
     // C: the fluid particles' rates and the time step's reductions.

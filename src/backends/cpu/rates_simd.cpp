@@ -53,8 +53,10 @@ DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS)
   DAMSPH_SIMD_CLONES void fluid_pairs_once_dispatch(                                               \
       const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,                                    \
       fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, Real sound_a, bool drop_a,    \
-      const fast_rates_detail::PairOnceTargets<D, T>* to, fast_rates_detail::PairOnceSums<D>& own) { \
-    fast_rates_detail::fluid_pairs_once<D, T>(c, kernel, blk, m, sound_a, drop_a, to, own);        \
+      const fast_rates_detail::PairOnceTargets<D, T>* to, fast_rates_detail::PairOnceSums<D>& own,  \
+      Real& max_sound_mu) {                                                                        \
+    fast_rates_detail::fluid_pairs_once<D, T>(c, kernel, blk, m, sound_a, drop_a, to, own,         \
+                                              max_sound_mu);                                       \
   }
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS_ONCE)
 
