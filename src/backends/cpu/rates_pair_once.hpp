@@ -146,14 +146,19 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
     const T* const sound = to->sound;
     const std::uint64_t* const near_boundary = to->near_boundary;
     const bool drop = to->drop_near_boundary;
+    // The maximum in a local: through the reference it would be stored and
+    // reloaded at every pair (the scatter's stores may alias it for the
+    // compiler), a chain through memory.
+    Real max_b = max_sound_mu;
     for (std::uint32_t k = 0; k < m; ++k) {
       if (blk.fluid[k] == 0) continue;
       const std::uint32_t j = blk.index[k];
       for (int d = 0; d < D; ++d) acceleration[j][d] -= blk.term[d][k];
       const T diffusion = drop && bit_set(near_boundary, j) ? T(0) : blk.term[D + 3][k];
       rate[j] += blk.term[D][k] + diffusion;
-      max_sound_mu = std::max(max_sound_mu, Real(sound[j]) + Real(blk.term[D + 2][k]));
+      max_b = std::max(max_b, Real(sound[j]) + Real(blk.term[D + 2][k]));
     }
+    max_sound_mu = max_b;
   }
 }
 
@@ -173,12 +178,14 @@ inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kern
   Vec<D, T>* const acceleration = to.acceleration;
   T* const rate = to.density_rate;
   const T* const sound = to.sound;
+  Real max_b = max_sound_mu;  // a local, as in fluid_pairs_once
   for (std::uint32_t k = 0; k < m; ++k) {
     const std::uint32_t j = blk.index[k];
     for (int d = 0; d < D; ++d) acceleration[j][d] += blk.term[d][k];
     rate[j] += blk.term[D][k];
-    max_sound_mu = std::max(max_sound_mu, Real(sound[j]) + Real(blk.term[D + 2][k]));
+    max_b = std::max(max_b, Real(sound[j]) + Real(blk.term[D + 2][k]));
   }
+  max_sound_mu = max_b;
 }
 
 }  // namespace fast_rates_detail
