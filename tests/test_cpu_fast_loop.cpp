@@ -237,14 +237,17 @@ void expect_same_row_blocks() {
             f(lhs.rho_diff, rhs.rho_diff, "rho_diff");
             f(lhs.rho_sum, rhs.rho_sum, "rho_sum");
             f(lhs.pressure_sum, rhs.pressure_sum, "pressure_sum");
-            f(lhs.sound_sum, rhs.sound_sum, "sound_sum");
+            f(lhs.sound_b, rhs.sound_b, "sound_b");
             f(lhs.fluid, rhs.fluid, "fluid");
           };
           each_field(shifted, expected, [&](float* to, const float* from, const char*) {
             for (std::uint32_t k = 0; k < m; ++k) to[m0 + k] = from[k];
           });
+          got.rho_a = got.sound_a = -1.0f;  // each fill writes a's scalars
           const std::uint32_t mg = to_block(x, side, src, mirrored, support2, b, e, got, m0);
           ASSERT_EQ(mg, m0 + m) << "b " << b << " e " << e;
+          ASSERT_EQ(got.rho_a, expected.rho_a);
+          ASSERT_EQ(got.sound_a, expected.sound_a);
           each_field(shifted, got, [&](const float* want, const float* have, const char* field) {
             for (std::uint32_t k = 0; k < m0 + m; ++k)
               ASSERT_EQ(std::memcmp(want + k, have + k, sizeof(float)), 0)

@@ -232,7 +232,7 @@ struct NeighbourBlock {
   alignas(64) T rho_diff[kChunk];      // rho_a - rho_b
   alignas(64) T rho_sum[kChunk];       // rho_a + rho_b
   alignas(64) T pressure_sum[kChunk];  // P_a/rho_a^2 + P_b/rho_b^2
-  alignas(64) T sound_sum[kChunk];     // c_a + c_b
+  alignas(64) T sound_b[kChunk];       // c_b (c_a + c_b formed in the pair loop)
   // 1 for a fluid b, else 0, as a T: a byte would make the vectoriser take
   // 64 pairs per iteration (a vector of bytes) and run shorter lists scalar.
   alignas(64) T fluid[kChunk];
@@ -241,7 +241,9 @@ struct NeighbourBlock {
   alignas(64) T term[D + 4][kChunk];
   // b's index (the fused rows write it only when asked; the pair-once loop)
   alignas(64) std::uint32_t index[kChunk];
-  T rho_a;  // a's density in T (the pair-once loop's terms of b)
+  // a's density and sound speed in T, written by every fill (the pair-once
+  // loop's terms of b; c_a + c_b)
+  T rho_a, sound_a;
 };
 
 /// Feeds the candidates [b, e) to append(b', e', m), which appends their
@@ -274,7 +276,7 @@ inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
     blk.rho_diff[k] = blk.rho_diff[m - 1];
     blk.rho_sum[k] = blk.rho_sum[m - 1];
     blk.pressure_sum[k] = blk.pressure_sum[m - 1];
-    blk.sound_sum[k] = blk.sound_sum[m - 1];
+    blk.sound_b[k] = blk.sound_b[m - 1];
     blk.fluid[k] = blk.fluid[m - 1];
   }
 }
@@ -290,6 +292,8 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
                        const T* sound, const ParticleKind* kind, NeighbourBlock<D, T>& blk,
                        std::uint32_t at = 0) {
   const Real sign = mirrored ? Real(-1) : Real(1);
+  blk.rho_a = static_cast<T>(a.density);
+  blk.sound_a = static_cast<T>(a.sound_speed);
   // Two passes: the vectors, then the scalars (fewer live pointers per loop,
   // so none of them is spilled to the stack). The mirror image of j has
   // y -> -y and v_y -> -v_y (neighbour_image): exact negations.
@@ -307,7 +311,7 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
     blk.rho_diff[at + k] = static_cast<T>(a.density - density[j]);
     blk.rho_sum[at + k] = static_cast<T>(a.density + density[j]);
     blk.pressure_sum[at + k] = static_cast<T>(a.pressure_term + Real(pressure_term[j]));
-    blk.sound_sum[at + k] = static_cast<T>(a.sound_speed + Real(sound[j]));
+    blk.sound_b[at + k] = sound[j];
     blk.fluid[at + k] = is_fluid(kind, j) ? T(1) : T(0);
     blk.index[at + k] = j;
   }
@@ -331,7 +335,7 @@ inline void fluid_pair_block(const PairConstants<D, T>& constants, const Kernel&
   // Local copies: the compiler then knows no store in the loop changes them.
   const PairConstants<D, T> c = constants;
   const Kernel w = kernel;
-  const T rho_a = blk.rho_a;
+  const T rho_a = blk.rho_a, sound_a = blk.sound_a;
   for (std::uint32_t k = 0; k < mp; ++k) {
     PairInput<D, T> in;
     for (int d = 0; d < D; ++d) {
@@ -343,7 +347,10 @@ inline void fluid_pair_block(const PairConstants<D, T>& constants, const Kernel&
     in.rho_diff = blk.rho_diff[k];
     in.rho_sum = blk.rho_sum[k];
     in.pressure_sum = blk.pressure_sum[k];
-    in.sound_sum = blk.sound_sum[k];
+    // c_a + c_b in T: pair_input's double sum rounded to T, to the bit
+    // (both are T; rounding a double sum of floats to float is innocuous,
+    // 53 >= 2 x 24 + 2: Figueroa 1995).
+    in.sound_sum = sound_a + blk.sound_b[k];
     const bool j_fluid = blk.fluid[k] != 0;
     const T mass_b = j_fluid ? c.mass_fluid : c.mass_bound;
     const T gradient_factor = w.gradient_factor(std::sqrt(in.r2));

@@ -63,7 +63,6 @@ template <int D, class T>
 struct PairOnceTargets {
   Vec<D, T>* acceleration;              // b's sums (zeroed before the loop)
   T* density_rate;
-  const T* sound;                       // c_b, for the time step
   const std::uint64_t* near_boundary;   // bit b: b has a boundary neighbour
   bool drop_near_boundary;              // then b's diffusion is dropped
 };
@@ -89,7 +88,7 @@ template <int D, class T, class Kernel>
 __attribute__((always_inline))
 #endif
 inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
-                             NeighbourBlock<D, T>& blk, std::uint32_t m, Real sound_a, bool drop_a,
+                             NeighbourBlock<D, T>& blk, std::uint32_t m, bool drop_a,
                              const PairOnceTargets<D, T>* to, PairOnceSums<D>& own,
                              Real& max_sound_mu) {
   constexpr ViscosityModel kArtificial = ViscosityModel::Artificial;
@@ -119,14 +118,21 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
     for (std::uint32_t k = m; k < mp; ++k) blk.term[r][k] = T(0);
   constexpr int kSums = 8;
   static_assert(NeighbourBlock<D, T>::kLanes % kSums == 0, "blocks hold whole groups of sums");
+  // The time step's c + |mu| of the pair: of a, and of b when b is fluid
+  // and its terms are scattered: max(c_a, c_b) + |mu| = max(c_a + |mu|,
+  // c_b + |mu|) (rounding is monotone), c_b counted as 0 otherwise (the
+  // padding pairs' |mu| is 0: they add c_a or a c_b already counted).
   Real sum[D + 1][kSums] = {};
-  T max_mu[kSums] = {};
+  Real max_c_mu[kSums] = {};
   const Real keep_a = drop_a ? Real(0) : Real(1);
+  const T keep_b = to != nullptr ? T(1) : T(0);
+  const T sound_a_t = blk.sound_a;
   for (std::uint32_t k = 0; k < mp; k += kSums)
     for (int l = 0; l < kSums; ++l) {
       for (int d = 0; d < D; ++d) sum[d][l] += Real(blk.term[d][k + l]);
       sum[D][l] += Real(blk.term[D][k + l]) + keep_a * Real(blk.term[D + 1][k + l]);
-      max_mu[l] = std::max(max_mu[l], blk.term[D + 2][k + l]);
+      const T c_pair = std::max(sound_a_t, keep_b * blk.fluid[k + l] * blk.sound_b[k + l]);
+      max_c_mu[l] = std::max(max_c_mu[l], Real(c_pair) + Real(blk.term[D + 2][k + l]));
     }
   for (int d = 0; d <= D; ++d) {
     const Real total = ((sum[d][0] + sum[d][1]) + (sum[d][2] + sum[d][3])) +
@@ -136,29 +142,19 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
     else
       own.density_rate += total;
   }
-  T mu_a = max_mu[0];
-  for (int l = 1; l < kSums; ++l) mu_a = std::max(mu_a, max_mu[l]);
-  // c_a + max |mu| = max (c_a + |mu|): rounding is monotone.
-  max_sound_mu = std::max(max_sound_mu, sound_a + Real(mu_a));
+  for (int l = 0; l < kSums; ++l) max_sound_mu = std::max(max_sound_mu, max_c_mu[l]);
   if (to != nullptr) {
     Vec<D, T>* const acceleration = to->acceleration;
     T* const rate = to->density_rate;
-    const T* const sound = to->sound;
     const std::uint64_t* const near_boundary = to->near_boundary;
     const bool drop = to->drop_near_boundary;
-    // The maximum in a local: through the reference it would be stored and
-    // reloaded at every pair (the scatter's stores may alias it for the
-    // compiler), a chain through memory.
-    Real max_b = max_sound_mu;
     for (std::uint32_t k = 0; k < m; ++k) {
       if (blk.fluid[k] == 0) continue;
       const std::uint32_t j = blk.index[k];
       for (int d = 0; d < D; ++d) acceleration[j][d] -= blk.term[d][k];
       const T diffusion = drop && bit_set(near_boundary, j) ? T(0) : blk.term[D + 3][k];
       rate[j] += blk.term[D][k] + diffusion;
-      max_b = std::max(max_b, Real(sound[j]) + Real(blk.term[D + 2][k]));
     }
-    max_sound_mu = max_b;
   }
 }
 
@@ -177,15 +173,19 @@ inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kern
   fluid_pair_block<D, T, Models, Kernel, PairSides::BOnly>(c, kernel, blk, NeighbourBlock<D, T>::padded(m));
   Vec<D, T>* const acceleration = to.acceleration;
   T* const rate = to.density_rate;
-  const T* const sound = to.sound;
-  Real max_b = max_sound_mu;  // a local, as in fluid_pairs_once
   for (std::uint32_t k = 0; k < m; ++k) {
     const std::uint32_t j = blk.index[k];
     for (int d = 0; d < D; ++d) acceleration[j][d] += blk.term[d][k];
     rate[j] += blk.term[D][k];
-    max_b = std::max(max_b, Real(sound[j]) + Real(blk.term[D + 2][k]));
   }
-  max_sound_mu = max_b;
+  // c_b + |mu| in partial maxima that vectorise (the padding pairs repeat
+  // the last one).
+  constexpr int kMax = 8;
+  Real max_c_mu[kMax] = {};
+  for (std::uint32_t k = 0; k < NeighbourBlock<D, T>::padded(m); k += kMax)
+    for (int l = 0; l < kMax; ++l)
+      max_c_mu[l] = std::max(max_c_mu[l], Real(blk.sound_b[k + l]) + Real(blk.term[D + 2][k + l]));
+  for (int l = 0; l < kMax; ++l) max_sound_mu = std::max(max_sound_mu, max_c_mu[l]);
 }
 
 }  // namespace fast_rates_detail
@@ -194,7 +194,7 @@ inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kern
 #define DAMSPH_DECLARE_FLUID_PAIRS_ONCE(D, KERNEL, T)                                          \
   void fluid_pairs_once_dispatch(const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,    \
                                  fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, \
-                                 Real sound_a, bool drop_a,                                    \
+                                 bool drop_a,                                                  \
                                  const fast_rates_detail::PairOnceTargets<D, T>* to,           \
                                  fast_rates_detail::PairOnceSums<D>& own, Real& max_sound_mu);
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_FLUID_PAIRS_ONCE)
@@ -265,7 +265,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
   const RowSources<D> sources = row_sources(p, d, scratch);
-  const PairOnceTargets<D, T> targets{d.acceleration.data(), d.density_rate.data(), sound,
+  const PairOnceTargets<D, T> targets{d.acceleration.data(), d.density_rate.data(),
                                       near_boundary,
                                       params.diffusion != DensityDiffusion::FourtakasFull};
   const auto tiles = pair_once_tiles<D>(shape);
@@ -339,7 +339,6 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         const std::uint32_t count = static_cast<std::uint32_t>(list.data() + m - after);
         if (count > 0) {
           const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
-          block.rho_a = static_cast<T>(a.density);
           for (std::uint32_t k0 = 0; k0 < count; k0 += kChunk) {
             const std::uint32_t len = std::min(count - k0, kChunk);
             fill_block<D, T>(ri, a, after + k0, len, false, position, velocity, density, pressure_term,
@@ -367,13 +366,12 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         if (!is_fluid(kind, i)) return;
         const Vec<D> ri = position[i];
         const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
-        block.rho_a = static_cast<T>(a.density);
         const bool drop_a = targets.drop_near_boundary && bit_set(near_boundary, i);
         PairOnceSums<D> own{Vec<D>::zero(), 0};
         std::uint32_t m = 0;
         const auto sum_block = [&](bool scatter) {
           pad_block(block, m);
-          fluid_pairs_once_dispatch(c, kernel, block, m, Real(sound[i]), drop_a,
+          fluid_pairs_once_dispatch(c, kernel, block, m, drop_a,
                                     scatter ? &targets : nullptr, own, max_mu_local);
           m = 0;
         };

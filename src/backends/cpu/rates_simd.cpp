@@ -52,10 +52,10 @@ DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS)
 #define DAMSPH_FLUID_PAIRS_ONCE(D, KERNEL, T)                                                      \
   DAMSPH_SIMD_CLONES void fluid_pairs_once_dispatch(                                               \
       const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,                                    \
-      fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, Real sound_a, bool drop_a,    \
+      fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, bool drop_a,                  \
       const fast_rates_detail::PairOnceTargets<D, T>* to, fast_rates_detail::PairOnceSums<D>& own,  \
       Real& max_sound_mu) {                                                                        \
-    fast_rates_detail::fluid_pairs_once<D, T>(c, kernel, blk, m, sound_a, drop_a, to, own,         \
+    fast_rates_detail::fluid_pairs_once<D, T>(c, kernel, blk, m, drop_a, to, own,                  \
                                               max_sound_mu);                                       \
   }
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS_ONCE)
@@ -188,7 +188,8 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     va[c] = _mm512_set1_pd(a.velocity[c]);
   }
   const __m512d rho_a = _mm512_set1_pd(a.density), pt_a = _mm512_set1_pd(a.pressure_term);
-  const __m512d c_a = _mm512_set1_pd(a.sound_speed);
+  blk.rho_a = static_cast<float>(a.density);
+  blk.sound_a = static_cast<float>(a.sound_speed);
   // Local copies of every pointer: the intrinsics' stores may alias anything,
   // so pointers read through src or blk would be reloaded after each store.
   const Real* coordinate[D];
@@ -205,7 +206,7 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
   const ParticleKind* kind = src.kind;
   const std::uint32_t size = src.size;
   float *rho_b = blk.rho_b, *rho_diff = blk.rho_diff, *rho_sum = blk.rho_sum;
-  float *pressure_sum = blk.pressure_sum, *sound_sum = blk.sound_sum, *fluid_out = blk.fluid;
+  float *pressure_sum = blk.pressure_sum, *sound_b = blk.sound_b, *fluid_out = blk.fluid;
   std::uint32_t* index_out = blk.index;
   const __m256 one = _mm256_set1_ps(1.0f);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -239,9 +240,8 @@ __attribute__((target("avx512f,avx512vl"))) std::uint32_t row_to_block_avx512(
     append_kept(rho_sum, m, keep, _mm512_add_pd(rho_a, rho_j));
     // The derived fields are floats: widened exactly, added in double as fill_block adds them.
     const __m512d pt_j = _mm512_maskz_cvtps_pd(live, _mm256_maskz_loadu_ps(live, pressure_term + k));
-    const __m512d c_j = _mm512_maskz_cvtps_pd(live, _mm256_maskz_loadu_ps(live, sound + k));
     append_kept(pressure_sum, m, keep, _mm512_add_pd(pt_a, pt_j));
-    append_kept(sound_sum, m, keep, _mm512_add_pd(c_a, c_j));
+    _mm256_storeu_ps(sound_b + m, _mm256_maskz_compress_ps(keep, _mm256_maskz_loadu_ps(live, sound + k)));
     // The 8 kinds as 1.0f for fluid, else 0.0f.
     const __m256 fluid = _mm256_maskz_mov_ps(static_cast<__mmask8>(fluid_bits(kind, k, size, 8)), one);
     _mm256_storeu_ps(fluid_out + m, _mm256_maskz_compress_ps(keep, fluid));
@@ -297,6 +297,15 @@ DAMSPH_AVX2 inline __m256d load4_pd(const Real* p, std::int64_t live) {
     return _mm256_loadu_pd(p);
   else
     return _mm256_maskload_pd(p, live_mask_pd(live));
+}
+template <bool Whole>
+DAMSPH_AVX2 inline __m256 load8_ps(const float* p, std::int64_t live) {
+  if constexpr (Whole)
+    return _mm256_loadu_ps(p);
+  else
+    return _mm256_insertf128_ps(
+        _mm256_castps128_ps256(_mm_maskload_ps(p, live_mask_ps(static_cast<std::int32_t>(live < 4 ? live : 4)))),
+        _mm_maskload_ps(p + 4, live_mask_ps(static_cast<std::int32_t>(live < 8 ? live - 4 : 4))), 1);
 }
 template <bool Whole>
 DAMSPH_AVX2 inline __m256d load4_ps_as_pd(const float* p, std::int64_t live) {
@@ -407,14 +416,14 @@ DAMSPH_AVX2 inline void append_kept8(float* field, std::uint32_t m, __m256i perm
 // intrinsics' stores may alias anything: see row_to_block_avx512).
 template <int D, bool Indexed>
 struct RowToBlockAvx2 {
-  __m256d sign, limit, xa[D], va[D], rho_a, pt_a, c_a;
+  __m256d sign, limit, xa[D], va[D], rho_a, pt_a;
   const Real* coordinate[D];
   const Real* velocity;
   const Real* density;
   const float *pressure_term, *sound;
   const ParticleKind* kind;
   std::uint32_t size;
-  float *rab[D], *vab[D], *rho_b, *rho_diff, *rho_sum, *pressure_sum, *sound_sum, *fluid;
+  float *rab[D], *vab[D], *rho_b, *rho_diff, *rho_sum, *pressure_sum, *sound_b, *fluid;
   std::uint32_t* index;
 
   // The 8 candidates from k (`left` of them in the row) appended at m.
@@ -451,8 +460,7 @@ struct RowToBlockAvx2 {
     // The derived fields are floats: widened exactly, added in double as fill_block adds them.
     append_kept8(pressure_sum, m, perm, _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k, left)),
                  _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k + 4, left_hi)));
-    append_kept8(sound_sum, m, perm, _mm256_add_pd(c_a, load4_ps_as_pd<Whole>(sound + k, left)),
-                 _mm256_add_pd(c_a, load4_ps_as_pd<Whole>(sound + k + 4, left_hi)));
+    _mm256_storeu_ps(sound_b + m, _mm256_permutevar8x32_ps(load8_ps<Whole>(sound + k, left), perm));
     // The 8 kinds as 1.0f for fluid, else 0.0f.
     const __m256i is_fluid = _mm256_cvtepi8_epi32(fluid_bytes(kind, k, size, 8));
     const __m256 flags = _mm256_and_ps(_mm256_castsi256_ps(is_fluid), _mm256_set1_ps(1.0f));
@@ -490,7 +498,8 @@ DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& 
   }
   r.rho_a = _mm256_set1_pd(a.density);
   r.pt_a = _mm256_set1_pd(a.pressure_term);
-  r.c_a = _mm256_set1_pd(a.sound_speed);
+  blk.rho_a = static_cast<float>(a.density);
+  blk.sound_a = static_cast<float>(a.sound_speed);
   r.velocity = reinterpret_cast<const Real*>(src.velocity);
   r.density = src.density;
   r.pressure_term = src.pressure_term;
@@ -501,7 +510,7 @@ DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& 
   r.rho_diff = blk.rho_diff;
   r.rho_sum = blk.rho_sum;
   r.pressure_sum = blk.pressure_sum;
-  r.sound_sum = blk.sound_sum;
+  r.sound_b = blk.sound_b;
   r.fluid = blk.fluid;
   r.index = blk.index;
   const std::uint32_t size = src.size;
