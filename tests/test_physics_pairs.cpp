@@ -528,6 +528,40 @@ TEST(PhysicsPairs, HydrostaticDensityDifferenceMatchesClosedFormToRoundOff) {
                         << " kg/m3, at x = " << worst_x;
 }
 
+TEST(PhysicsPairs, FloatHydrostaticSeriesMatchesClosedFormToFloatRoundOff) {
+  // The float pair loops' series (5 terms, TaitIncrement<float>::kTerms)
+  // against rho0 expm1(log1p(x)/gamma) in double, over its whole range
+  // |x| < 0.02 and for gamma 1, 1.4 and 7: the truncation is below 3.3e-9
+  // of the result (eos.hpp), so what remains is float round-off: x = p / B
+  // (B rounded to float, the division: 2 u), the leading coefficient's
+  // rounding (u), the even/odd Horner steps (about u: their higher terms
+  // are weighted by x) and the three final operations (3 u): at most about
+  // 7 u of the result, u = 2^-24; bound 8 u.
+  // by_series(-p) must also be -p's series from the same even and odd parts
+  // (what the pair-once loop relies on to share them): checked against the
+  // closed form like p.
+  FpTrapGuard guard;
+  const double u = std::ldexp(1.0, -24);
+  for (const double gamma : {1.0, 1.4, 7.0}) {
+    const TaitEos eos = TaitEos::make(kRho0, gamma, kC0);
+    const damsph::TaitIncrement<float> tait = damsph::TaitIncrement<float>::from(eos);
+    double worst = 0, worst_x = 0;
+    for (int i = -1000; i <= 1000; ++i) {
+      const float p = static_cast<float>(0.0199 * eos.b * i / 1000.0);
+      const double x = double(p) / eos.b;
+      const double exact = eos.rho0 * std::expm1(std::log1p(x) / eos.gamma);
+      if (exact == 0) continue;
+      const double err = std::fabs(double(tait.by_series(p)) - exact) / (u * std::fabs(exact));
+      if (err > worst) {
+        worst = err;
+        worst_x = x;
+      }
+    }
+    EXPECT_LE(worst, 8.0) << "gamma " << gamma << ": largest error " << worst
+                          << " u of the result, at x = " << worst_x;
+  }
+}
+
 /// Hydrostatic Tait density at depth d below the free surface
 /// (P = rho0 g d): rho0 (1 + rho0 g d / B)^(1/gamma).
 double hydrostatic_density(const TaitEos& eos, double depth) {

@@ -41,9 +41,13 @@ struct TaitEos {
 
 /// density(p) - rho0 = rho0 [ (1 + p/B)^(1/gamma) - 1 ] of a TaitEos, in the
 /// scalar T of a pair loop (the constants rounded once to T), accurate also
-/// for tiny p (no cancellation): for |p/B| < 0.02 by the binomial series to
-/// the 8th power (truncation below |p/B|^9 < 1e-15 relative to rho0, at
-/// round-off, and no pow()), otherwise by pow().
+/// for tiny p (no cancellation): for |p/B| < 0.02 by the binomial series
+/// (no pow()), otherwise by pow(). The series' coefficients C(1/gamma, k)
+/// fall in magnitude with k for gamma >= 1 (|C(a, k + 1) / C(a, k)| =
+/// |a - k| / (k + 1) < 1), so the terms after the n-th add less than
+/// x^n / (1 - x) of the result, x = |p/B| < 0.02: in double 8 terms (below
+/// 3e-14 of the result, 5e-16 of rho0: at round-off), in float 5 (below
+/// 3.3e-9 of the result, a twentieth of float's half ulp, 3e-8).
 template <class T>
 struct TaitIncrement {
   T rho0, b, inv_gamma;
@@ -62,13 +66,24 @@ struct TaitIncrement {
     if (x > T(-0.02) && x < T(0.02)) return by_series(p);
     return rho0 * (std::pow(1 + x, inv_gamma) - 1);
   }
+  /// Terms of the series in T (above).
+  static constexpr int kTerms = sizeof(T) < sizeof(double) ? 5 : TaitEos::kSeriesTerms;
   /// The series alone, valid for |p / B| < 0.02 (a caller that can bound |p|
-  /// below 0.02 B uses it to keep a loop free of branches and calls).
+  /// below 0.02 B uses it to keep a loop free of branches and calls):
+  /// rho0 x (E(x^2) + x O(x^2)), the even and odd coefficients by Horner's
+  /// rule in x^2. So by_series(-p) is E - x O from the same E and O, which a
+  /// loop evaluating a pair from both sides (-p for b) computes once, and
+  /// the chain of dependent operations is half as long as Horner's in x.
   DAMSPH_HD T by_series(T p) const {
+    constexpr int top_even = (kTerms - 1) % 2 == 0 ? kTerms - 1 : kTerms - 2;
+    constexpr int top_odd = (kTerms - 1) % 2 == 1 ? kTerms - 1 : kTerms - 2;
     const T x = p / b;
-    T sum = series[TaitEos::kSeriesTerms - 1];
-    for (int k = TaitEos::kSeriesTerms - 2; k >= 0; --k) sum = series[k] + x * sum;
-    return rho0 * x * sum;
+    const T y = x * x;
+    T even = series[top_even];
+    for (int k = top_even - 2; k >= 0; k -= 2) even = series[k] + y * even;
+    T odd = series[top_odd];
+    for (int k = top_odd - 2; k >= 1; k -= 2) odd = series[k] + y * odd;
+    return rho0 * x * (even + x * odd);
   }
 };
 
