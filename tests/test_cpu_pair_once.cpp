@@ -285,7 +285,7 @@ TEST(PairOnceLoop, TilesOrderedByLoad) {
   // The upper half empty (air above water), a third of the cells below too.
   const std::size_t below = std::size_t(shape.dims[0]) * shape.dims[1] * (shape.dims[2] / 2);
   for (std::size_t c = 0; c + 1 < begin.size(); ++c)
-    begin[c + 1] = begin[c] + (c >= below || rng() % 3 == 0 ? 0 : rng() % 7);
+    begin[c + 1] = begin[c] + (c >= below || rng() % 3 == 0 ? 0u : static_cast<std::uint32_t>(rng() % 7));
   const auto load = [&](const std::array<int, 3>& tile) {
     std::uint64_t n = 0;
     int cell[3];
