@@ -531,7 +531,7 @@ TEST(PhysicsPairs, HydrostaticDensityDifferenceMatchesClosedFormToRoundOff) {
 TEST(PhysicsPairs, FloatHydrostaticSeriesMatchesClosedFormToFloatRoundOff) {
   // The float pair loops' series (5 terms, TaitIncrement<float>::kTerms)
   // against rho0 expm1(log1p(x)/gamma) in double, over its whole range
-  // |x| < 0.02 and for gamma 1, 1.4 and 7: the truncation is below 3.3e-9
+  // |x| < 0.02 and for gamma 1, 1.4 and 7: the truncation is below 3.4e-9
   // of the result (eos.hpp), so what remains is float round-off: x = p / B
   // (B rounded to float, the division: 2 u), the leading coefficient's
   // rounding (u), the even/odd Horner steps (about u: their higher terms

@@ -44,10 +44,11 @@ struct TaitEos {
 /// for tiny p (no cancellation): for |p/B| < 0.02 by the binomial series
 /// (no pow()), otherwise by pow(). The series' coefficients C(1/gamma, k)
 /// fall in magnitude with k for gamma >= 1 (|C(a, k + 1) / C(a, k)| =
-/// |a - k| / (k + 1) < 1), so the terms after the n-th add less than
-/// x^n / (1 - x) of the result, x = |p/B| < 0.02: in double 8 terms (below
-/// 3e-14 of the result, 5e-16 of rho0: at round-off), in float 5 (below
-/// 3.3e-9 of the result, a twentieth of float's half ulp, 3e-8).
+/// |a - k| / (k + 1) < 1), so the terms after the n-th add at most
+/// x^n / (1 - x) of the leading one, x = |p/B| < 0.02, and the sum is at
+/// least (1 - x / (1 - x)) of it: in double 8 terms (below
+/// 3e-14 of the result, 6e-16 of rho0: at round-off), in float 5 (below
+/// 3.4e-9 of the result, a ninth of float's half ulp, 3e-8).
 template <class T>
 struct TaitIncrement {
   T rho0, b, inv_gamma;
