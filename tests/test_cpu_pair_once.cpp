@@ -16,7 +16,6 @@
 #include "app/standard_cases.hpp"
 #include "backends/cpu/cpu_backend.hpp"
 #include "backends/cpu/rates_fast.hpp"
-#include "backends/cpu/rates_pair_once.hpp"
 #include "case/case_reader.hpp"
 #include "fast_loop_support.hpp"
 #include "case/particle_builder.hpp"
@@ -274,45 +273,6 @@ TEST(PairOnceLoop, SameRatesForAnyThreadCount) {
     EXPECT_EQ(one.summary.min_courant_dt, many.summary.min_courant_dt);
     EXPECT_EQ(one.summary.min_force_dt, many.summary.min_force_dt);
   }
-}
-
-/// The tiles of each colour, largest particle count first: the same
-/// non-empty tiles (each once), none of the empty ones, loads not increasing.
-TEST(PairOnceLoop, TilesOrderedByLoad) {
-  const auto shape = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{0.37, 0.21, 0.29}}, 0.04, 2);
-  std::mt19937 rng(11);
-  std::vector<std::uint32_t> begin(static_cast<std::size_t>(shape.cell_count()) + 1, 0);
-  // The upper half empty (air above water), a third of the cells below too.
-  const std::size_t below = std::size_t(shape.dims[0]) * shape.dims[1] * (shape.dims[2] / 2);
-  for (std::size_t c = 0; c + 1 < begin.size(); ++c)
-    begin[c + 1] = begin[c] + (c >= below || rng() % 3 == 0 ? 0u : static_cast<std::uint32_t>(rng() % 7));
-  const auto load = [&](const std::array<int, 3>& tile) {
-    std::uint64_t n = 0;
-    int cell[3];
-    for (cell[2] = tile[2]; cell[2] < std::min(tile[2] + 4, shape.dims[2]); ++cell[2])
-      for (cell[1] = tile[1]; cell[1] < std::min(tile[1] + 4, shape.dims[1]); ++cell[1])
-        for (cell[0] = tile[0]; cell[0] < std::min(tile[0] + 4, shape.dims[0]); ++cell[0]) {
-          const std::int64_t k = shape.linear(cell);
-          n += begin[k + 1] - begin[k];
-        }
-    return n;
-  };
-  const auto plain = pair_once_tiles<3>(shape);
-  auto ordered = plain;
-  order_tiles_by_load<3>(ordered, shape, begin.data());
-  ASSERT_EQ(ordered.size(), plain.size());
-  std::size_t empty = 0;
-  for (std::size_t colour = 0; colour < plain.size(); ++colour) {
-    std::vector<std::array<int, 3>> want;
-    for (const auto& t : plain[colour])
-      if (load(t) > 0) want.push_back(t); else ++empty;
-    std::vector<std::array<int, 3>> got = ordered[colour];
-    for (std::size_t k = 1; k < got.size(); ++k) EXPECT_GE(load(got[k - 1]), load(got[k])) << "colour " << colour;
-    std::sort(want.begin(), want.end());
-    std::sort(got.begin(), got.end());
-    EXPECT_EQ(got, want) << "colour " << colour;
-  }
-  EXPECT_GT(empty, 0u);  // not vacuous: some tiles are empty and dropped
 }
 
 }  // namespace

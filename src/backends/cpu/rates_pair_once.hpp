@@ -232,49 +232,6 @@ std::vector<std::vector<std::array<int, D>>> pair_once_tiles(const CellGridShape
   return by_colour;
 }
 
-/// Orders each colour's tiles by their particle count, largest first (ties
-/// in grid order), so that the threads, taking tiles one at a time, end a
-/// colour with small ones: the wait at each of the 2 x 2^D barriers is then
-/// about a small tile's time, not a large one's. The tiles of a colour write
-/// to disjoint particles, so their order does not change the rates.
-template <int D>
-void order_tiles_by_load(std::vector<std::vector<std::array<int, D>>>& by_colour,
-                         const CellGridShape<D>& shape, const std::uint32_t* begin) {
-  const int side = 2 * shape.reach;
-  std::vector<std::pair<std::uint64_t, std::size_t>> load;
-  std::vector<std::array<int, D>> sorted;
-  for (auto& tiles : by_colour) {
-    load.clear();
-    for (std::size_t t = 0; t < tiles.size(); ++t) {
-      // A tile's particles: its rows of cells along x, each a contiguous range.
-      int lo[D], hi[D], cell[D];
-      for (int a = 0; a < D; ++a) {
-        lo[a] = tiles[t][a];
-        hi[a] = std::min(lo[a] + side, shape.dims[a]);
-      }
-      std::uint64_t count = 0;
-      const auto row = [&] {
-        cell[0] = lo[0];
-        const std::int64_t first = shape.linear(cell);
-        count += begin[first + (hi[0] - lo[0])] - begin[first];
-      };
-      if constexpr (D == 2) {
-        for (cell[1] = lo[1]; cell[1] < hi[1]; ++cell[1]) row();
-      } else {
-        for (cell[2] = lo[2]; cell[2] < hi[2]; ++cell[2])
-          for (cell[1] = lo[1]; cell[1] < hi[1]; ++cell[1]) row();
-      }
-      load.emplace_back(count, t);
-    }
-    std::stable_sort(load.begin(), load.end(),
-                     [](const auto& l, const auto& r) { return l.first > r.first; });
-    sorted.clear();
-    for (const auto& [count, t] : load)
-      if (count > 0) sorted.push_back(tiles[t]);  // an empty tile has nothing to do
-    tiles.swap(sorted);
-  }
-}
-
 /// The pair-once loop (see the top of this file); requires
 /// pair_block_applies(params) (compute_rates_fast otherwise).
 template <int D, class Kernel>
@@ -311,8 +268,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const PairOnceTargets<D, T> targets{d.acceleration.data(), d.density_rate.data(),
                                       near_boundary,
                                       params.diffusion != DensityDiffusion::FourtakasFull};
-  auto tiles = pair_once_tiles<D>(shape);
-  order_tiles_by_load<D>(tiles, shape, begin);
+  const auto tiles = pair_once_tiles<D>(shape);
   const int side = 2 * shape.reach;
 
   Real min_force_dt = 1e30, max_acc = 0, max_sound_mu = 0;
