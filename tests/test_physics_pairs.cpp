@@ -537,9 +537,8 @@ TEST(PhysicsPairs, FloatHydrostaticSeriesMatchesClosedFormToFloatRoundOff) {
   // rounding (u), the even/odd Horner steps (about u: their higher terms
   // are weighted by x) and the three final operations (3 u): at most about
   // 7 u of the result, u = 2^-24; bound 8 u.
-  // by_series(-p) must also be -p's series from the same even and odd parts
-  // (what the pair-once loop relies on to share them): checked against the
-  // closed form like p.
+  // Negative p, the series of -x that the pair seen from b evaluates, are
+  // covered like positive ones.
   FpTrapGuard guard;
   const double u = std::ldexp(1.0, -24);
   for (const double gamma : {1.0, 1.4, 7.0}) {
