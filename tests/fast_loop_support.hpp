@@ -14,9 +14,11 @@ namespace damsph::testing_support {
 
 /// A jittered lattice of fluid over a floor of boundary particles (and, with
 /// side_wall, beside a wall of them at x = 0) with random velocities and
-/// densities, some of them within 2h of y = 0.
+/// densities, some of them within 2h of y = 0. The lattice's nodes are at
+/// dp (i + offset) before the jitter.
 template <int D>
-ParticleArrays<D> jittered_block(std::size_t per_axis, unsigned seed, Real dp, bool side_wall = false) {
+ParticleArrays<D> jittered_block(std::size_t per_axis, unsigned seed, Real dp, bool side_wall = false,
+                                 Real offset = 0.5) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<Real> u(-1, 1);
   ParticleArrays<D> p;
@@ -26,7 +28,7 @@ ParticleArrays<D> jittered_block(std::size_t per_axis, unsigned seed, Real dp, b
   for (std::size_t k = 0; k < count; ++k) {
     std::size_t rest = k;
     for (int a = 0; a < D; ++a) {
-      p.position[k][a] = dp * (Real(rest % per_axis) + 0.5) + 0.2 * dp * u(rng);
+      p.position[k][a] = dp * (Real(rest % per_axis) + offset) + 0.2 * dp * u(rng);
       rest /= per_axis;
       p.velocity[k][a] = 0.5 * u(rng);
     }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "backends/cpu/cpu_backend.hpp"
+#include "fast_loop_support.hpp"
 #include "physics/interaction.hpp"
 #include "physics/kernels.hpp"
 #include "solver/physics_setup.hpp"
@@ -32,30 +33,11 @@ PhysicsParams<D> test_params(int kernel, int viscosity, int diffusion) {
 }
 
 /// A jittered lattice of fluid over a layer of boundary particles, with
-/// random velocities and densities: every branch of the pair terms is used.
+/// random velocities and densities: every branch of the pair terms is used
+/// (nodes at dp i, no half-cell offset: the bounds below were measured on it).
 template <int D>
 ParticleArrays<D> random_block(std::size_t per_axis, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<Real> u(-1, 1);
-  ParticleArrays<D> p;
-  const Real dp = 0.01;
-  std::size_t count = 1;
-  for (int a = 0; a < D; ++a) count *= per_axis;
-  p.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    std::size_t rest = k;
-    for (int a = 0; a < D; ++a) {
-      p.position[k][a] = dp * Real(rest % per_axis) + 0.2 * dp * u(rng);
-      rest /= per_axis;
-      p.velocity[k][a] = 0.5 * u(rng);
-    }
-    const bool bottom = p.position[k][D - 1] < 1.5 * dp;
-    p.kind[k] = bottom ? ParticleKind::FixedBound : ParticleKind::Fluid;
-    if (bottom) p.velocity[k] = Vec<D>::zero();
-    p.density[k] = 1000 * (1 + 0.01 * u(rng));
-    p.id[k] = static_cast<std::uint32_t>(k);
-  }
-  return p;
+  return testing_support::jittered_block<D>(per_axis, seed, 0.01, false, 0.0);
 }
 
 /// The rates by an O(N^2) loop over all pairs in double, and for each
