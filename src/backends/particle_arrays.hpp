@@ -49,6 +49,19 @@ struct MovingReferences {
   const Point3& of(std::uint32_t particle_id) const { return position[slot(particle_id)]; }
 };
 
+/// A particle's rates side by side: in 3D 4 scalars aligned to their size
+/// (16 B in float, as the two fields apart), so that the pair-once loop adds
+/// a pair's terms to a particle with one vector read-modify-write of one
+/// cache line instead of four scalar ones on two.
+template <int D, class T>
+struct alignas(D == 3 ? 4 * sizeof(T) : alignof(T)) ParticleRate {
+  Vec<D, T> acceleration;  // m/s2, gravity included (fluid only)
+  T density_rate;          // kg/m3/s
+};
+static_assert(sizeof(ParticleRate<3, float>) == 16 && sizeof(ParticleRate<3, double>) == 32 &&
+                  sizeof(ParticleRate<2, float>) == 12,
+              "no padding in the rates");
+
 /// The fields derived at every evaluation of the rates (not saved), in the
 /// scalar T of the run's pair terms: float in mixed precision (24 B per
 /// particle in 3D instead of 48), double with double pair terms. Pressure is
@@ -57,14 +70,12 @@ template <int D, class T>
 struct DerivedFields {
   std::vector<T> sound_speed;          // m/s; after an integration, |r^{n+1} - r^n|^2 (m2)
   std::vector<T> pressure_term;        // P / rho^2 (m5/(kg s2)), the pressure force's factor
-  std::vector<Vec<D, T>> acceleration; // m/s2, gravity included (fluid only)
-  std::vector<T> density_rate;         // kg/m3/s
+  std::vector<ParticleRate<D, T>> rate; // acceleration and density rate
 
   void resize(std::size_t n) {
     sound_speed.resize(n);
     pressure_term.resize(n);
-    acceleration.resize(n);
-    density_rate.resize(n);
+    rate.resize(n);
   }
   void release() { *this = DerivedFields{}; }
 };
@@ -131,10 +142,10 @@ struct ParticleArrays {
   }
   /// The rates of particle i in double, from the set in use.
   Vec<D> acceleration_at(std::size_t i) const {
-    return visit_derived([&](const auto& d) { return vec_cast<Real>(d.acceleration[i]); });
+    return visit_derived([&](const auto& d) { return vec_cast<Real>(d.rate[i].acceleration); });
   }
   Real density_rate_at(std::size_t i) const {
-    return visit_derived([&](const auto& d) { return Real(d.density_rate[i]); });
+    return visit_derived([&](const auto& d) { return Real(d.rate[i].density_rate); });
   }
 
   /// Resizes the carried fields only.

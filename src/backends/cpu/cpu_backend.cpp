@@ -137,8 +137,8 @@ void CpuBackend<D>::symplectic_predictor(Real dt, Real rho0) {
       p.velocity_old[i] = p.velocity[i];
       p.density_old[i] = p.density[i];
       symplectic_predictor_step(p.kind[i] == ParticleKind::Fluid, dt, rho0, p.velocity_old[i],
-                                p.density_old[i], vec_cast<Real>(d.acceleration[i]),
-                                Real(d.density_rate[i]), p.position[i], p.velocity[i], p.density[i]);
+                                p.density_old[i], vec_cast<Real>(d.rate[i].acceleration),
+                                Real(d.rate[i].density_rate), p.position[i], p.velocity[i], p.density[i]);
     }
   });
 }
@@ -153,7 +153,7 @@ void CpuBackend<D>::symplectic_corrector(Real dt, Real rho0, bool mirror_y0) {
     for (std::int64_t i = 0; i < n; ++i) {
       d.sound_speed[i] = static_cast<S>(symplectic_corrector_step(
           p.kind[i] == ParticleKind::Fluid, dt, rho0, mirror_y0, p.velocity_old[i], p.density_old[i],
-          vec_cast<Real>(d.acceleration[i]), Real(d.density_rate[i]), p.position[i], p.velocity[i],
+          vec_cast<Real>(d.rate[i].acceleration), Real(d.rate[i].density_rate), p.position[i], p.velocity[i],
           p.density[i]));
     }
   });
@@ -170,7 +170,7 @@ void CpuBackend<D>::verlet_step(Real dt, bool euler, Real rho0, bool mirror_y0) 
       const Vec<D> before = p.position[i];  // Verlet keeps no r^n
       verlet_step_particle(p.kind[i] == ParticleKind::Fluid, dt, euler, rho0, mirror_y0, p.position[i],
                            p.velocity[i], p.velocity_old[i], p.density[i], p.density_old[i],
-                           vec_cast<Real>(d.acceleration[i]), Real(d.density_rate[i]));
+                           vec_cast<Real>(d.rate[i].acceleration), Real(d.rate[i].density_rate));
       d.sound_speed[i] = static_cast<S>(norm2(p.position[i] - before));
     }
   });

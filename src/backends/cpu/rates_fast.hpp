@@ -665,8 +665,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
       if (i_fluid) {
         const Vec<D> acc = rates.acceleration + params.gravity;
         const Real density_rate = fluid_density_rate(params, rates);
-        d.acceleration[i] = vec_cast<T>(acc);
-        d.density_rate[i] = static_cast<T>(density_rate);
+        d.rate[i].acceleration = vec_cast<T>(acc);
+        d.rate[i].density_rate = static_cast<T>(density_rate);
         const Real acc_mag = norm(acc);
         if (!(std::isfinite(acc_mag) && std::isfinite(density_rate))) non_finite = i;
         if (acc_mag > max_acc) max_acc = acc_mag;
@@ -675,8 +675,8 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
         if (dtf < min_force_dt) min_force_dt = dtf;
         if (dtc < min_courant_dt) min_courant_dt = dtc;
       } else {
-        d.acceleration[i] = Vec<D, T>::zero();
-        d.density_rate[i] = static_cast<T>(rates.density_rate);
+        d.rate[i].acceleration = Vec<D, T>::zero();
+        d.rate[i].density_rate = static_cast<T>(rates.density_rate);
         if (!std::isfinite(rates.density_rate)) non_finite = i;
       }
     }

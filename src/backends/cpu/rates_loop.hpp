@@ -53,8 +53,8 @@ RateSummary compute_rates_with(ParticleArrays<D>& p, const CellGrid<D>& grid,
   for (std::int64_t i = 0; i < n; ++i) {
     const ParticleRates<D> r =
         particle_rates(in, grid.shape, begin, params, c, kernel, static_cast<std::uint32_t>(i));
-    d.acceleration[i] = vec_cast<S>(r.acceleration);
-    d.density_rate[i] = static_cast<S>(r.density_rate);
+    d.rate[i].acceleration = vec_cast<S>(r.acceleration);
+    d.rate[i].density_rate = static_cast<S>(r.density_rate);
     if (!(std::isfinite(r.acceleration_norm) && std::isfinite(r.density_rate))) non_finite = i;
     if (r.acceleration_norm > max_acc) max_acc = r.acceleration_norm;
     if (r.force_dt < min_force_dt) min_force_dt = r.force_dt;

@@ -43,13 +43,15 @@
 // bit: min_a h / (c_a + max_b |mu_ab|) = h / max over pairs of (c + |mu|),
 // by the monotonicity of rounding, with |mu_ab| = |mu_ba| exactly.
 // Memory: 1 bit per particle; the accumulators are the derived fields'
-// acceleration and density rate.
+// rates (ParticleRate: acceleration and density rate side by side, so that
+// a scattered pair is one vector read-modify-write in 3D).
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "backends/cpu/rates_fast.hpp"
@@ -61,8 +63,7 @@ namespace fast_rates_detail {
 /// of b for them.
 template <int D, class T>
 struct PairOnceTargets {
-  Vec<D, T>* acceleration;              // b's sums (zeroed before the loop)
-  T* density_rate;
+  ParticleRate<D, T>* rate;             // b's sums (zeroed before the loop)
   const std::uint64_t* near_boundary;   // bit b: b has a boundary neighbour
   bool drop_near_boundary;              // then b's diffusion is dropped
 };
@@ -76,6 +77,28 @@ struct PairOnceSums {
 
 inline bool bit_set(const std::uint64_t* bits, std::uint32_t j) {
   return (bits[j >> 6] >> (j & 63)) & 1u;
+}
+
+/// Adds (a_0, ..., a_{D-1}, drho) to r: in 3D as one vector of 4 T (one
+/// load, one addition, one store: the same sums component by component).
+template <int D, class T>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void add_to_rate(ParticleRate<D, T>& r, const T (&t)[D + 1]) {
+#if defined(__GNUC__)
+  if constexpr (D == 3) {
+    typedef T Four __attribute__((vector_size(4 * sizeof(T))));
+    static_assert(sizeof(Four) == sizeof(ParticleRate<D, T>), "a rate is one vector");
+    Four v, add = {t[0], t[1], t[2], t[3]};
+    std::memcpy(&v, &r, sizeof v);
+    v += add;
+    std::memcpy(&r, &v, sizeof v);
+    return;
+  }
+#endif
+  for (int d = 0; d < D; ++d) r.acceleration[d] += t[d];
+  r.density_rate += t[D];
 }
 
 /// The m pairs of blk: the terms vectorised (fluid_pair_block, with b's
@@ -144,16 +167,17 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   }
   for (int l = 0; l < kSums; ++l) max_sound_mu = std::max(max_sound_mu, max_c_mu[l]);
   if (to != nullptr) {
-    Vec<D, T>* const acceleration = to->acceleration;
-    T* const rate = to->density_rate;
+    ParticleRate<D, T>* const rate = to->rate;
     const std::uint64_t* const near_boundary = to->near_boundary;
     const bool drop = to->drop_near_boundary;
     for (std::uint32_t k = 0; k < m; ++k) {
       if (blk.fluid[k] == 0) continue;
       const std::uint32_t j = blk.index[k];
-      for (int d = 0; d < D; ++d) acceleration[j][d] -= blk.term[d][k];
       const T diffusion = drop && bit_set(near_boundary, j) ? T(0) : blk.term[D + 3][k];
-      rate[j] += blk.term[D][k] + diffusion;
+      T t[D + 1];
+      for (int d = 0; d < D; ++d) t[d] = -blk.term[d][k];  // b's acceleration: exactly -a's
+      t[D] = blk.term[D][k] + diffusion;
+      add_to_rate(rate[j], t);
     }
   }
 }
@@ -171,12 +195,11 @@ inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kern
                                 const PairOnceTargets<D, T>& to, Real& max_sound_mu) {
   using Models = FixedModels<ViscosityModel::Artificial, DensityDiffusion::None>;
   fluid_pair_block<D, T, Models, Kernel, PairSides::BOnly>(c, kernel, blk, NeighbourBlock<D, T>::padded(m));
-  Vec<D, T>* const acceleration = to.acceleration;
-  T* const rate = to.density_rate;
+  ParticleRate<D, T>* const rate = to.rate;
   for (std::uint32_t k = 0; k < m; ++k) {
-    const std::uint32_t j = blk.index[k];
-    for (int d = 0; d < D; ++d) acceleration[j][d] += blk.term[d][k];
-    rate[j] += blk.term[D][k];
+    T t[D + 1];
+    for (int d = 0; d <= D; ++d) t[d] = blk.term[d][k];
+    add_to_rate(rate[blk.index[k]], t);
   }
   // c_b + |mu| in partial maxima that vectorise (the padding pairs repeat
   // the last one).
@@ -265,8 +288,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
   const RowSources<D> sources = row_sources(p, d, scratch);
-  const PairOnceTargets<D, T> targets{d.acceleration.data(), d.density_rate.data(),
-                                      near_boundary,
+  const PairOnceTargets<D, T> targets{d.rate.data(), near_boundary,
                                       params.diffusion != DensityDiffusion::FourtakasFull};
   const auto tiles = pair_once_tiles<D>(shape);
   const int side = 2 * shape.reach;
@@ -282,8 +304,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
     // The accumulators start at zero.
 #pragma omp for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      d.acceleration[i] = Vec<D, T>::zero();
-      d.density_rate[i] = T(0);
+      d.rate[i] = ParticleRate<D, T>{Vec<D, T>::zero(), T(0)};
     }
 
     constexpr std::uint32_t kChunk = NeighbourBlock<D, T>::kChunk;
@@ -354,7 +375,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           sum_boundary_pairs(c, kernel, ri, velocity[i], list.data(), m, true, position, velocity,
                              rates, mark);
         }
-        d.density_rate[i] = static_cast<T>(rates.density_rate);
+        d.rate[i].density_rate = static_cast<T>(rates.density_rate);
         if (!std::isfinite(rates.density_rate)) non_finite_local = std::max<std::int64_t>(non_finite_local, i);
       });
 
@@ -402,9 +423,9 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
                                     [&](std::uint32_t b, std::uint32_t e) { append(b, e, true, false); });
           sum_block(false);
         }
-        for (int k = 0; k < D; ++k)
-          d.acceleration[i][k] = static_cast<T>(Real(d.acceleration[i][k]) + own.acceleration[k]);
-        d.density_rate[i] = static_cast<T>(Real(d.density_rate[i]) + own.density_rate);
+        ParticleRate<D, T>& r = d.rate[i];
+        for (int k = 0; k < D; ++k) r.acceleration[k] = static_cast<T>(Real(r.acceleration[k]) + own.acceleration[k]);
+        r.density_rate = static_cast<T>(Real(r.density_rate) + own.density_rate);
       });
 
     // C: the fluid particles' rates and the time step's reductions.
@@ -412,10 +433,10 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
     reduction(max : max_acc, non_finite, max_sound_mu)
     for (std::int64_t i = 0; i < n; ++i) {
       if (!is_fluid(kind, static_cast<std::uint32_t>(i))) continue;
-      const Vec<D> acc = vec_cast<Real>(d.acceleration[i]) + params.gravity;
-      d.acceleration[i] = vec_cast<T>(acc);
+      const Vec<D> acc = vec_cast<Real>(d.rate[i].acceleration) + params.gravity;
+      d.rate[i].acceleration = vec_cast<T>(acc);
       const Real acc_mag = norm(acc);
-      const Real density_rate = Real(d.density_rate[i]);
+      const Real density_rate = Real(d.rate[i].density_rate);
       if (!(std::isfinite(acc_mag) && std::isfinite(density_rate))) non_finite = i;
       if (acc_mag > max_acc) max_acc = acc_mag;
       const Real dtf = force_time_step(params.h, acc_mag);

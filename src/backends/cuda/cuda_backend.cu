@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <cub/device/device_radix_sort.cuh>
 #include <utility>
+#include <vector>
 
 #include "backends/cuda/derived_layout.hpp"
 #include "backends/cuda/device_buffer.cuh"
@@ -222,10 +223,15 @@ void CudaBackend<D>::sync_to_host() {
     using S = decltype(scalar);
     DerivedFields<D, S>& d = h.template use_derived<S>();
     if (n_ == 0) return;
-    DAMSPH_CUDA_CHECK(cudaMemcpy(d.acceleration.data(), derived_field<Vec<D, S>>(layout_.acceleration),
+    // The device keeps the two fields apart, the host side by side
+    // (ParticleRate): each field copied whole into a buffer, then placed.
+    std::vector<Vec<D, S>> acceleration(n_);
+    std::vector<S> density_rate(n_);
+    DAMSPH_CUDA_CHECK(cudaMemcpy(acceleration.data(), derived_field<Vec<D, S>>(layout_.acceleration),
                                  n_ * sizeof(Vec<D, S>), cudaMemcpyDeviceToHost));
-    DAMSPH_CUDA_CHECK(cudaMemcpy(d.density_rate.data(), derived_field<S>(layout_.density_rate),
+    DAMSPH_CUDA_CHECK(cudaMemcpy(density_rate.data(), derived_field<S>(layout_.density_rate),
                                  n_ * sizeof(S), cudaMemcpyDeviceToHost));
+    for (std::size_t i = 0; i < n_; ++i) d.rate[i] = ParticleRate<D, S>{acceleration[i], density_rate[i]};
   });
 }
 
