@@ -127,24 +127,26 @@ void sort_into_cells(const Vec<D>* position, std::size_t n, const CellGridShape<
 /// coordinates c (each within the grid; that cell included): the cells
 /// [first, last) by linear index, contiguous since x is the fastest index, in
 /// a fixed order: rows by increasing (z, y); a row is the cells x - reach ...
-/// x + reach of one (y, z).
+/// x + reach of one (y, z). With later_only, only c's own row and the rows
+/// after it in that order: the rows before it hold only cells before c's
+/// row by linear index, so no particle after c's first in sorted order.
 template <int D, class Row>
 DAMSPH_HD inline void for_each_candidate_cell_row_of_cell(const CellGridShape<D>& s, const int* c,
-                                                          Row&& row) {
+                                                          Row&& row, bool later_only = false) {
   const int r = s.reach;
   const int x_lo = c[0] >= r ? c[0] - r : 0;
   const int x_hi = c[0] + r < s.dims[0] ? c[0] + r : s.dims[0] - 1;
   if constexpr (D == 2) {
-    for (int z = c[1] - r; z <= c[1] + r; ++z) {
+    for (int z = later_only ? c[1] : c[1] - r; z <= c[1] + r; ++z) {
       if (z < 0 || z >= s.dims[1]) continue;
       int first_cell[2] = {x_lo, z};
       const std::int64_t first = s.linear(first_cell);
       row(first, first + (x_hi - x_lo) + 1);
     }
   } else {
-    for (int z = c[2] - r; z <= c[2] + r; ++z) {
+    for (int z = later_only ? c[2] : c[2] - r; z <= c[2] + r; ++z) {
       if (z < 0 || z >= s.dims[2]) continue;
-      for (int y = c[1] - r; y <= c[1] + r; ++y) {
+      for (int y = later_only && z == c[2] ? c[1] : c[1] - r; y <= c[1] + r; ++y) {
         if (y < 0 || y >= s.dims[1]) continue;
         int first_cell[3] = {x_lo, y, z};
         const std::int64_t first = s.linear(first_cell);

@@ -17,8 +17,8 @@
 //     adds to the accumulators of those after it in sorted order their terms
 //     from it;
 //  B. every fluid particle a evaluates its pairs with the particles after it
-//     in sorted order (the candidate rows around its cell, cut to j > a:
-//     half of them), adding its own terms to its sums and a fluid b's to
+//     in sorted order (the candidate rows around its cell from its own
+//     row on, cut to j > a: half of them), adding its own terms to its sums and a fluid b's to
 //     b's accumulators (a boundary b's own rate is A's), and gathers its
 //     mirror images in y = 0 without scattering (b's mirror pass gathers
 //     the same pair). So each pair is evaluated once: a fluid pair and a
@@ -412,9 +412,13 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
             return at + k;
           });
         };
-        for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
-          append(std::max(begin[first], i + 1), begin[last], false, true);
-        });
+        // The rows from i's own on (those before it hold no later particle).
+        for_each_candidate_cell_row_of_cell<D>(
+            shape, cc,
+            [&](std::int64_t first, std::int64_t last) {
+              append(std::max(begin[first], i + 1), begin[last], false, true);
+            },
+            true);
         sum_block(true);
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;
