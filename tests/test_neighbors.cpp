@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "neighbors/cell_grid.hpp"
@@ -186,6 +187,64 @@ void check_cut_grid(int reach) {
     neighbours += a.size();
   }
   EXPECT_GT(neighbours, 100u);  // not vacuous
+}
+
+// The pair-once loop's rows (later_only): for every cell of a grid (its
+// faces and corners included, reach 1 and 2), exactly the rows of the full
+// set that hold a cell at or after the first cell of the cell's own row, in
+// the same order; so every row left out holds only cells (hence sorted
+// particles) before that cell's.
+template <int D>
+void check_later_rows(int reach) {
+  CellGridShape<D> shape;
+  shape.reach = reach;
+  for (int a = 0; a < D; ++a) shape.dims[a] = 3 + 2 * reach + a;  // some cells away from the faces
+  using Row = std::pair<std::int64_t, std::int64_t>;
+  std::size_t left_out = 0, interior = 0;
+  for (std::int64_t cell = 0; cell < shape.cell_count(); ++cell) {
+    int c[D];
+    std::int64_t rest = cell;
+    bool inside = true;
+    for (int a = 0; a < D; ++a) {
+      c[a] = static_cast<int>(rest % shape.dims[a]);
+      rest /= shape.dims[a];
+      inside = inside && c[a] >= reach && c[a] < shape.dims[a] - reach;
+    }
+    interior += inside ? 1 : 0;
+    std::vector<Row> all, later;
+    for_each_candidate_cell_row_of_cell<D>(shape, c, [&](std::int64_t f, std::int64_t l) { all.emplace_back(f, l); });
+    for_each_candidate_cell_row_of_cell<D>(
+        shape, c, [&](std::int64_t f, std::int64_t l) { later.emplace_back(f, l); }, true);
+    int own_first[D];
+    for (int a = 0; a < D; ++a) own_first[a] = c[a];
+    own_first[0] = std::max(c[0] - reach, 0);
+    const std::int64_t own = shape.linear(own_first);
+    std::vector<Row> expected;
+    for (const Row& r : all) {
+      if (r.second > own)
+        expected.push_back(r);
+      else
+        ++left_out;
+    }
+    ASSERT_EQ(later, expected) << "cell " << cell;
+    ASSERT_FALSE(later.empty());
+    ASSERT_EQ(later.front().first, own);  // the own row comes first
+  }
+  // Not vacuous: an interior cell leaves out the reach rows below it (2D),
+  // or the reach planes of 2 reach + 1 rows below it and the reach rows
+  // before it in its own plane (3D): 12 of 25 with reach 2.
+  const std::size_t per_interior = D == 2 ? reach : reach * (2 * reach + 1) + reach;
+  EXPECT_GE(left_out, interior * per_interior);
+  EXPECT_GT(interior, 0u);
+}
+
+TEST(CellGrid, LaterRowsAreTheRowsFromTheOwnOn2D) {
+  check_later_rows<2>(1);
+  check_later_rows<2>(2);
+}
+TEST(CellGrid, LaterRowsAreTheRowsFromTheOwnOn3D) {
+  check_later_rows<3>(1);
+  check_later_rows<3>(2);
 }
 
 TEST(CellGrid, CutToOccupiedCellsKeepsOrderAndCandidates2D) { check_cut_grid<2>(1); }

@@ -129,7 +129,7 @@ void sort_into_cells(const Vec<D>* position, std::size_t n, const CellGridShape<
 /// a fixed order: rows by increasing (z, y); a row is the cells x - reach ...
 /// x + reach of one (y, z). With later_only, only c's own row and the rows
 /// after it in that order: the rows before it hold only cells before c's
-/// row by linear index, so no particle after c's first in sorted order.
+/// row by linear index, hence only particles before c's in sorted order.
 template <int D, class Row>
 DAMSPH_HD inline void for_each_candidate_cell_row_of_cell(const CellGridShape<D>& s, const int* c,
                                                           Row&& row, bool later_only = false) {
