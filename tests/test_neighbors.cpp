@@ -212,7 +212,8 @@ void check_later_rows(int reach) {
     }
     interior += inside ? 1 : 0;
     std::vector<Row> all, later;
-    for_each_candidate_cell_row_of_cell<D>(shape, c, [&](std::int64_t f, std::int64_t l) { all.emplace_back(f, l); });
+    for_each_candidate_cell_row_of_cell<D>(
+        shape, c, [&](std::int64_t f, std::int64_t l) { all.emplace_back(f, l); });
     for_each_candidate_cell_row_of_cell<D>(
         shape, c, [&](std::int64_t f, std::int64_t l) { later.emplace_back(f, l); }, true);
     int own_first[D];

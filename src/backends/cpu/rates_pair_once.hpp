@@ -428,7 +428,8 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           sum_block(false);
         }
         ParticleRate<D, T>& r = d.rate[i];
-        for (int k = 0; k < D; ++k) r.acceleration[k] = static_cast<T>(Real(r.acceleration[k]) + own.acceleration[k]);
+        for (int k = 0; k < D; ++k)
+          r.acceleration[k] = static_cast<T>(Real(r.acceleration[k]) + own.acceleration[k]);
         r.density_rate = static_cast<T>(Real(r.density_rate) + own.density_rate);
       });
 
