@@ -21,9 +21,9 @@
 //     row on, cut to j > a: half of them), adding its own terms to its
 //     sums and a fluid b's to b's accumulators (a boundary b's own rate is
 //     A's), and gathers its mirror images in y = 0 without scattering
-//     (b's mirror pass gathers the same pair). So each pair is evaluated once: a fluid pair and a
-//     (boundary, later fluid) pair here or in A, a (fluid, later boundary)
-//     pair by the fluid particle.
+//     (b's mirror pass gathers the same pair). So each pair is evaluated
+//     once: a fluid pair and a (boundary, later fluid) pair here or in A, a
+//     (fluid, later boundary) pair by the fluid particle.
 //  Both scatter race-free without atomics: tiles of 2 reach cells per axis,
 //  processed in 2^D colours, one colour at a time; a particle writes only
 //  to particles within reach cells of its own, so two tiles of one colour

@@ -298,21 +298,25 @@ DAMSPH_AVX2 inline __m256d load4_pd(const Real* p, std::int64_t live) {
   else
     return _mm256_maskload_pd(p, live_mask_pd(live));
 }
+// The same for 4 floats (live may be negative: none read), and 8.
+template <bool Whole>
+DAMSPH_AVX2 inline __m128 load4_ps(const float* p, std::int64_t live) {
+  if constexpr (Whole)
+    return _mm_loadu_ps(p);
+  else
+    return _mm_maskload_ps(p, live_mask_ps(static_cast<std::int32_t>(live < 4 ? live : 4)));
+}
 template <bool Whole>
 DAMSPH_AVX2 inline __m256 load8_ps(const float* p, std::int64_t live) {
   if constexpr (Whole)
     return _mm256_loadu_ps(p);
   else
-    return _mm256_insertf128_ps(
-        _mm256_castps128_ps256(_mm_maskload_ps(p, live_mask_ps(static_cast<std::int32_t>(live < 4 ? live : 4)))),
-        _mm_maskload_ps(p + 4, live_mask_ps(static_cast<std::int32_t>(live < 8 ? live - 4 : 4))), 1);
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(load4_ps<false>(p, live)),
+                                load4_ps<false>(p + 4, live - 4), 1);
 }
 template <bool Whole>
 DAMSPH_AVX2 inline __m256d load4_ps_as_pd(const float* p, std::int64_t live) {
-  if constexpr (Whole)
-    return _mm256_cvtps_pd(_mm_loadu_ps(p));
-  else
-    return _mm256_cvtps_pd(_mm_maskload_ps(p, live_mask_ps(static_cast<std::int32_t>(live < 4 ? live : 4))));
+  return _mm256_cvtps_pd(load4_ps<Whole>(p, live));
 }
 
 // The 4 candidates' coordinates from k (`live` of them read, all if Whole),
