@@ -145,10 +145,63 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   // and its terms are scattered: max(c_a, c_b) + |mu| = max(c_a + |mu|,
   // c_b + |mu|) (rounding is monotone), c_b counted as 0 otherwise (the
   // padding pairs' |mu| is 0: they add c_a or a c_b already counted).
-  Real sum[D + 1][kSums] = {};
-  Real max_c_mu[kSums] = {};
   const Real keep_a = drop_a ? Real(0) : Real(1);
   const T keep_b = to != nullptr ? T(1) : T(0);
+  Real sum[D + 1][kSums];  // set by either version below
+  Real max_c_mu[kSums];
+#if defined(__GNUC__)
+  // The same operations lane by lane as the loop below, written as vectors
+  // of 4 (GCC's vector extensions; each clone compiles them for its own
+  // instruction set): the partial sums stay in registers and the terms are
+  // read by whole loads (the plain loop was compiled into loads of single
+  // lanes and partial sums kept on the stack, about 150 instructions per 8
+  // pairs). The partial sums, hence the rates, are the same to the bit.
+  {
+    typedef Real Sums4 __attribute__((vector_size(4 * sizeof(Real))));
+    typedef T Terms4 __attribute__((vector_size(4 * sizeof(T))));
+    constexpr int kHalves = kSums / 4;
+    // (Helpers with reference arguments: a 32-byte vector returned by value
+    // would change the ABI of the baseline clone, -Wpsabi.)
+    const auto load = [](Terms4& v, const T* p) { std::memcpy(&v, p, sizeof v); };
+    const auto widened = [](Sums4& w, const T* p) {
+      for (int l = 0; l < 4; ++l) w[l] = Real(p[l]);
+    };
+    Sums4 s[D + 1][kHalves] = {};
+    Sums4 top[kHalves] = {};
+    const Terms4 sound_a = Terms4{} + blk.sound_a;
+    for (std::uint32_t k = 0; k < mp; k += kSums)
+      for (int half = 0; half < kHalves; ++half) {
+        const std::uint32_t q = k + 4 * static_cast<std::uint32_t>(half);
+        Sums4 w, x;
+        for (int d = 0; d < D; ++d) {
+          widened(w, blk.term[d] + q);
+          s[d][half] += w;
+        }
+        widened(w, blk.term[D] + q);
+        widened(x, blk.term[D + 1] + q);
+        s[D][half] += w + keep_a * x;
+        Terms4 fluid, sound_b;
+        load(fluid, blk.fluid + q);
+        load(sound_b, blk.sound_b + q);
+        const Terms4 c_b = keep_b * fluid * sound_b;
+        const Terms4 c_pair = sound_a < c_b ? c_b : sound_a;  // std::max(c_a, c_b)
+        widened(w, blk.term[D + 2] + q);
+        Sums4 c_mu;
+        for (int l = 0; l < 4; ++l) c_mu[l] = Real(c_pair[l]);
+        c_mu += w;
+        top[half] = top[half] < c_mu ? c_mu : top[half];  // std::max(top, c_mu)
+      }
+    for (int half = 0; half < kHalves; ++half)
+      for (int l = 0; l < 4; ++l) {
+        for (int d = 0; d <= D; ++d) sum[d][4 * half + l] = s[d][half][l];
+        max_c_mu[4 * half + l] = top[half][l];
+      }
+  }
+#else
+  for (int l = 0; l < kSums; ++l) {
+    for (int d = 0; d <= D; ++d) sum[d][l] = 0;
+    max_c_mu[l] = 0;
+  }
   const T sound_a_t = blk.sound_a;
   for (std::uint32_t k = 0; k < mp; k += kSums)
     for (int l = 0; l < kSums; ++l) {
@@ -157,6 +210,7 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
       const T c_pair = std::max(sound_a_t, keep_b * blk.fluid[k + l] * blk.sound_b[k + l]);
       max_c_mu[l] = std::max(max_c_mu[l], Real(c_pair) + Real(blk.term[D + 2][k + l]));
     }
+#endif
   for (int d = 0; d <= D; ++d) {
     const Real total = ((sum[d][0] + sum[d][1]) + (sum[d][2] + sum[d][3])) +
                        ((sum[d][4] + sum[d][5]) + (sum[d][6] + sum[d][7]));
