@@ -149,10 +149,10 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   const T keep_b = to != nullptr ? T(1) : T(0);
   Real sum[D + 1][kSums];  // set by either version below
   Real max_c_mu[kSums];
-#if defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__)
   // The same operations lane by lane as the loop below, written as vectors
-  // of 4 (GCC's vector extensions; each clone compiles them for its own
-  // instruction set): the partial sums stay in registers and the terms are
+  // of 4 (GCC's vector extensions, the conditional on vectors included;
+  // each clone compiles them for its own instruction set): the partial sums stay in registers and the terms are
   // read by whole loads (the plain loop was compiled into loads of single
   // lanes and partial sums kept on the stack, about 150 instructions per 8
   // pairs). The partial sums, hence the rates, are the same to the bit.
