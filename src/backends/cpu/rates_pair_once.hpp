@@ -152,10 +152,11 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
 #if defined(__GNUC__) && !defined(__clang__)
   // The same operations lane by lane as the loop below, written as vectors
   // of 4 (GCC's vector extensions, the conditional on vectors included;
-  // each clone compiles them for its own instruction set): the partial sums stay in registers and the terms are
-  // read by whole loads (the plain loop was compiled into loads of single
-  // lanes and partial sums kept on the stack, about 150 instructions per 8
-  // pairs). The partial sums, hence the rates, are the same to the bit.
+  // each clone compiles them for its own instruction set): the partial sums
+  // stay in registers and the terms are read by whole loads (the plain loop
+  // was compiled into loads of single lanes and partial sums kept on the
+  // stack, about 150 instructions per 8 pairs). The partial sums, hence the
+  // rates, are the same to the bit.
   {
     typedef Real Sums4 __attribute__((vector_size(4 * sizeof(Real))));
     typedef T Terms4 __attribute__((vector_size(4 * sizeof(T))));
