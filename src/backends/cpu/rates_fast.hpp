@@ -30,9 +30,9 @@ struct FastRatesScratch {
   // Bit c of word c / 64: cell c holds a fluid particle (a boundary
   // particle's rows without fluid are skipped). 1 bit per cell.
   std::vector<std::uint64_t> fluid_cells;
-  // The pair-once loop only: the fluid particles within the support of a
-  // boundary particle (1 bit per particle).
-  std::vector<std::uint64_t> near_boundary;
+  // The pair-once loop only: 1 for the fluid particles within the support
+  // of a boundary particle (1 byte per particle: written without atomics).
+  std::vector<std::uint8_t> near_boundary;
 };
 
 /// Whether particle j is fluid, from the kind array (ParticleKind::Fluid is

@@ -12,7 +12,7 @@
 // An evaluation runs in three phases in one parallel region:
 //  A. every boundary particle gathers its fluid neighbours (its density
 //     rate is the gather loops' to the last bit where it has not left its
-//     sorted cell), marks them as having a boundary neighbour (1 bit per
+//     sorted cell), marks them as having a boundary neighbour (1 byte per
 //     particle: their density diffusion is dropped, fluid_density_rate), and
 //     adds to the accumulators of those after it in sorted order their terms
 //     from it;
@@ -24,7 +24,7 @@
 //     (b's mirror pass gathers the same pair). So each pair is evaluated
 //     once: a fluid pair and a (boundary, later fluid) pair here or in A, a
 //     (fluid, later boundary) pair by the fluid particle.
-//  Both scatter race-free without atomics: tiles of 2 reach cells per axis,
+//  Both scatter, and A marks, race-free without atomics: tiles of 2 reach cells per axis,
 //  processed in 2^D colours, one colour at a time; a particle writes only
 //  to particles within reach cells of its own, so two tiles of one colour
 //  never write to the same particle. The candidate rows are those of the
@@ -42,7 +42,8 @@
 // and FastLoop.PairOnceMixedRun* bound the difference. The time step is the gather loops' to the last
 // bit: min_a h / (c_a + max_b |mu_ab|) = h / max over pairs of (c + |mu|),
 // by the monotonicity of rounding, with |mu_ab| = |mu_ba| exactly.
-// Memory: 1 bit per particle; the accumulators are the derived fields'
+// Memory: 1 byte per particle (the marks: bytes, not bits, so that two
+// tiles never write to one word); the accumulators are the derived fields'
 // rates (ParticleRate: acceleration and density rate side by side, so that
 // a scattered pair is one vector read-modify-write in 3D).
 #pragma once
@@ -64,7 +65,7 @@ namespace fast_rates_detail {
 template <int D, class T>
 struct PairOnceTargets {
   ParticleRate<D, T>* rate;             // b's sums (zeroed before the loop)
-  const std::uint64_t* near_boundary;   // bit b: b has a boundary neighbour
+  const std::uint8_t* near_boundary;    // 1: b has a boundary neighbour
   bool drop_near_boundary;              // then b's diffusion is dropped
 };
 
@@ -74,10 +75,6 @@ struct PairOnceSums {
   Vec<D> acceleration;
   Real density_rate;
 };
-
-inline bool bit_set(const std::uint64_t* bits, std::uint32_t j) {
-  return (bits[j >> 6] >> (j & 63)) & 1u;
-}
 
 /// Adds (a_0, ..., a_{D-1}, drho) to r: in 3D as one vector of 4 T (one
 /// load, one addition, one store: the same sums component by component).
@@ -223,12 +220,12 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   for (int l = 0; l < kSums; ++l) max_sound_mu = std::max(max_sound_mu, max_c_mu[l]);
   if (to != nullptr) {
     ParticleRate<D, T>* const rate = to->rate;
-    const std::uint64_t* const near_boundary = to->near_boundary;
+    const std::uint8_t* const near_boundary = to->near_boundary;
     const bool drop = to->drop_near_boundary;
     for (std::uint32_t k = 0; k < m; ++k) {
       if (blk.fluid[k] == 0) continue;
       const std::uint32_t j = blk.index[k];
-      const T diffusion = drop && bit_set(near_boundary, j) ? T(0) : blk.term[D + 3][k];
+      const T diffusion = drop && near_boundary[j] != 0 ? T(0) : blk.term[D + 3][k];
       T t[D + 1];
       for (int d = 0; d < D; ++d) t[d] = -blk.term[d][k];  // b's acceleration: exactly -a's
       t[D] = blk.term[D][k] + diffusion;
@@ -326,7 +323,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   DerivedFields<D, T>& d = p.template derived<T>();
   prepare_fast_rates(p, grid, params.eos, scratch, d);
-  scratch.near_boundary.assign(static_cast<std::size_t>(n / 64 + 1), 0);
+  scratch.near_boundary.assign(static_cast<std::size_t>(n), 0);
 
   const CellGridShape<D>& shape = grid.shape;
   const ParticleKind* kind = p.kind.data();
@@ -338,7 +335,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const T* sound = d.sound_speed.data();
   const T* pressure_term = d.pressure_term.data();
   const std::uint64_t* fluid_cells = scratch.fluid_cells.data();
-  std::uint64_t* near_boundary = scratch.near_boundary.data();
+  std::uint8_t* near_boundary = scratch.near_boundary.data();
   const std::uint32_t size = static_cast<std::uint32_t>(p.size());
   const Real* coordinate[D];
   for (int a = 0; a < D; ++a) coordinate[a] = scratch.coordinate[a].data();
@@ -399,9 +396,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         if (is_fluid(kind, i)) return;
         const Vec<D> ri = position[i];
         Rates<D> rates = zero_rates<D>();
-        const auto mark = [&](std::uint32_t j) {
-          __atomic_fetch_or(&near_boundary[j >> 6], std::uint64_t(1) << (j & 63), __ATOMIC_RELAXED);
-        };
+        const auto mark = [&](std::uint32_t j) { near_boundary[j] = 1; };
         std::uint32_t m = 0;
         for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
           if (!any_fluid_cell(fluid_cells, first, last)) return;
@@ -442,7 +437,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         if (!is_fluid(kind, i)) return;
         const Vec<D> ri = position[i];
         const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
-        const bool drop_a = targets.drop_near_boundary && bit_set(near_boundary, i);
+        const bool drop_a = targets.drop_near_boundary && near_boundary[i] != 0;
         PairOnceSums<D> own{Vec<D>::zero(), 0};
         std::uint32_t m = 0;
         const auto sum_block = [&](bool scatter) {
