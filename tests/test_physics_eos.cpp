@@ -101,4 +101,42 @@ TEST(PhysicsEos, SoundSpeedSquaredIsDerivativeOfPressure) {
   }
 }
 
+// The pressure and sound speed for a whole gamma (products, no pow()) to a
+// few rounding errors of their own size, against long double references
+// (64-bit significands: expm1l(gamma log1pl(e)) keeps P's relative error at
+// ~1e-19 even where q^gamma - 1 cancels). Bounds: P = B e S, e = (rho -
+// rho0) / rho0 with the difference exact (Sterbenz) and one rounding in
+// the division, S by Horner's rule over gamma - 1 steps of positive terms
+// (<= 2 (gamma - 1) roundings relative to S, Higham 2002 sec. 5.1), and two
+// products: 2 gamma + 2 eps for gamma = 7 is 16 eps; c: (gamma - 1) / 2
+// products, a sqrt and c0's product, 5 eps for gamma 7 and 8.
+TEST(PhysicsEos, WholeGammaWithoutPowIsAccurateToItsOwnSize) {
+  FpTrapGuard guard;
+  for (const double gamma : {7.0, 8.0, 1.0}) {
+    const TaitEos eos = TaitEos::make(kRho0, gamma, kC0);
+    ASSERT_EQ(eos.whole_gamma, static_cast<int>(gamma));
+    for (int i = -300; i <= 300; ++i) {
+      // Compressions from 1e-9 (near-cancellation) to 30 %.
+      const double x = (i < 0 ? -1.0 : 1.0) * std::pow(10.0, -9.0 + 8.5 * std::abs(i) / 300.0);
+      const double rho = kRho0 * (1 + x);
+      const long double e = (static_cast<long double>(rho) - kRho0) / kRho0;
+      const long double p_ref = static_cast<long double>(eos.b) * std::expm1l(gamma * std::log1pl(e));
+      const double p = eos.pressure(rho);
+      EXPECT_LE(std::abs(p - p_ref), (2 * gamma + 2) * kEps * std::abs(p_ref))
+          << "gamma " << gamma << ", rho = " << rho;
+      const long double c_ref = kC0 * std::pow(1 + e, static_cast<long double>((gamma - 1) / 2));
+      EXPECT_LE(std::abs(eos.sound_speed(rho) - c_ref), 5 * kEps * c_ref) << "gamma " << gamma << ", rho = " << rho;
+    }
+  }
+}
+
+// A gamma that is not a whole number keeps pow().
+TEST(PhysicsEos, FractionalGammaUsesPow) {
+  FpTrapGuard guard;
+  const TaitEos eos = TaitEos::make(kRho0, 7.5, kC0);
+  EXPECT_EQ(eos.whole_gamma, 0);
+  EXPECT_EQ(eos.pressure(1010), eos.b * (std::pow(1010 / kRho0, 7.5) - 1));
+  EXPECT_EQ(eos.sound_speed(1010), kC0 * std::pow(1010 / kRho0, 6.5 / 2));
+}
+
 }  // namespace

@@ -13,29 +13,54 @@ namespace damsph {
 
 struct TaitEos {
   static constexpr int kSeriesTerms = 8;
+  static constexpr int kMaxWholeGamma = 16;
   Real rho0;   // reference density (kg/m3)
   Real gamma;  // polytropic exponent (7 for water)
   Real c0;     // speed of sound at rho0 (m/s)
   Real b;      // B = c0^2 rho0 / gamma (Pa)
   Real series[kSeriesTerms];  // C(1/gamma, k), k = 1..8, for TaitIncrement
+  int whole_gamma;  // gamma when a whole number 1 ... kMaxWholeGamma, else 0
 
   static TaitEos make(Real rho0, Real gamma, Real c0) {
-    TaitEos e{rho0, gamma, c0, c0 * c0 * rho0 / gamma, {}};
+    TaitEos e{rho0, gamma, c0, c0 * c0 * rho0 / gamma, {}, 0};
     // Binomial coefficients C(a, k) = C(a, k-1) (a - k + 1) / k, a = 1/gamma.
     const Real a = 1 / gamma;
     e.series[0] = a;
     for (int k = 1; k < kSeriesTerms; ++k) e.series[k] = e.series[k - 1] * (a - k) / (k + 1);
+    if (gamma >= 1 && gamma <= kMaxWholeGamma && gamma == std::floor(gamma)) e.whole_gamma = static_cast<int>(gamma);
     return e;
   }
+  /// For a whole gamma (7, as every DualSPHysics case has it) without pow():
+  /// q^gamma - 1 = (q - 1)(1 + q + ... + q^(gamma - 1)), q = rho / rho0,
+  /// with q - 1 = (rho - rho0) / rho0 (the difference exact, Sterbenz, for
+  /// rho within a factor 2 of rho0): a few rounding errors relative to the
+  /// pressure itself, where pow(q, gamma) - 1 errs by an ulp of 1, i.e. by
+  /// 1e-16 / |q^gamma - 1| relative (2e-14 at 0.1 % compression), and
+  /// costs a call of pow().
   DAMSPH_HD Real pressure(Real rho) const {
+    if (whole_gamma > 0) {
+      const Real e = (rho - rho0) / rho0, q = 1 + e;
+      Real sum = 1;  // 1 + q + ... + q^(gamma - 1), by Horner's rule
+      for (int k = 1; k < whole_gamma; ++k) sum = sum * q + 1;
+      return b * (e * sum);
+    }
     return b * (std::pow(rho / rho0, gamma) - 1);
   }
   /// Inverse of pressure(): the density at which the EOS gives pressure p.
   DAMSPH_HD Real density(Real p) const {
     return rho0 * std::pow(p / b + 1, 1 / gamma);
   }
+  /// For a whole gamma: q^((gamma - 1) / 2) by products, times sqrt(q)
+  /// for an even gamma (within a few ulps of pow's).
   DAMSPH_HD Real sound_speed(Real rho) const {
-    return c0 * std::pow(rho / rho0, (gamma - 1) / 2);
+    const Real q = rho / rho0;
+    if (whole_gamma > 0) {
+      Real power = 1;
+      for (int k = 0; k < (whole_gamma - 1) / 2; ++k) power *= q;
+      if (whole_gamma % 2 == 0) power *= std::sqrt(q);
+      return c0 * power;
+    }
+    return c0 * std::pow(q, (gamma - 1) / 2);
   }
 };
 
