@@ -323,8 +323,9 @@ inline void fill_block(const Vec<D>& ri, const PairSide<D>& a, const std::uint32
 /// term arrays, as a loop without branches or reductions that the compiler
 /// vectorises (each pair independent of the others). Terms: a's (AOnly);
 /// a's and b's diffusion term (Both: term D + 3, from reversed_pair_input;
-/// b's other terms follow from a's, see there); or b's alone (BOnly: a is a
-/// boundary particle, b fluid, whose terms take a's place).
+/// b's other terms follow from a's, see there); or b's (BOnly: a is a
+/// boundary particle, b fluid, whose terms take a's place) and a's
+/// continuity term (term D + 3).
 enum class PairSides { AOnly, Both, BOnly };
 template <int D, class T, class Models, class Kernel, PairSides Sides = PairSides::AOnly>
 #if defined(__GNUC__)
@@ -365,6 +366,12 @@ inline void fluid_pair_block(const PairConstants<D, T>& constants, const Kernel&
     blk.term[D][k] = t.continuity;
     blk.term[D + 1][k] = t.diffusion;
     blk.term[D + 2][k] = t.abs_mu;
+    if constexpr (Sides == PairSides::BOnly) {
+      // a's own continuity term from b, as add_boundary_pair forms it (the
+      // same operations in the same order: the boundary particle's density
+      // rate is the gather loops' to the bit).
+      blk.term[D + 3][k] = c.mass_fluid * gradient_factor * dot(in.vab, in.rab);
+    }
     if constexpr (Sides == PairSides::Both) {
       // a is fluid (mass_fluid); only the diffusion is used (the rest is
       // dead code to the compiler).

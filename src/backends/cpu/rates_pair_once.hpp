@@ -234,21 +234,28 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   }
 }
 
-/// The m pairs of blk of boundary particle a with fluid particles b: b's
-/// terms vectorised (fluid_pair_block, BOnly; no density diffusion from a
-/// boundary neighbour, so the model does not matter) and added to b's
-/// accumulators; max_sound_mu takes c_b + |mu|.
+/// The m pairs of blk of boundary particle a with its fluid neighbours b,
+/// in sorted order, those from `later` on after a: the terms vectorised
+/// (fluid_pair_block, BOnly; no density diffusion from a boundary
+/// neighbour, so the model does not matter); a's continuity terms added to
+/// density_rate in list order, in double, as sum_boundary_pairs adds them
+/// (the gather loops' sum to the bit); the later b's terms added to their
+/// accumulators (an earlier b evaluates the pair itself); max_sound_mu takes
+/// c_b + |mu| of every pair (an earlier b's is one its own evaluation
+/// counts too: the maximum does not change).
 template <int D, class T, class Kernel>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
 inline void boundary_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
-                                NeighbourBlock<D, T>& blk, std::uint32_t m,
-                                const PairOnceTargets<D, T>& to, Real& max_sound_mu) {
+                                NeighbourBlock<D, T>& blk, std::uint32_t m, std::uint32_t later,
+                                const PairOnceTargets<D, T>& to, Real& density_rate,
+                                Real& max_sound_mu) {
   using Models = FixedModels<ViscosityModel::Artificial, DensityDiffusion::None>;
   fluid_pair_block<D, T, Models, Kernel, PairSides::BOnly>(c, kernel, blk, NeighbourBlock<D, T>::padded(m));
+  for (std::uint32_t k = 0; k < m; ++k) density_rate += Real(blk.term[D + 3][k]);
   ParticleRate<D, T>* const rate = to.rate;
-  for (std::uint32_t k = 0; k < m; ++k) {
+  for (std::uint32_t k = later; k < m; ++k) {
     T t[D + 1];
     for (int d = 0; d <= D; ++d) t[d] = blk.term[d][k];
     add_to_rate(rate[blk.index[k]], t);
@@ -277,8 +284,9 @@ DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_FLUID_PAIRS_ONCE)
 #define DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE(D, KERNEL, T)                                          \
   void boundary_pairs_once_dispatch(const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,    \
                                     fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, \
+                                    std::uint32_t later,                                          \
                                     const fast_rates_detail::PairOnceTargets<D, T>& to,           \
-                                    Real& max_sound_mu);
+                                    Real& density_rate, Real& max_sound_mu);
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE)
 #undef DAMSPH_DECLARE_BOUNDARY_PAIRS_ONCE
 
@@ -403,19 +411,18 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           m = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false, support2,
                                        vector_filter, begin[first], begin[last], list, distance2, m);
         });
-        sum_boundary_pairs(c, kernel, ri, velocity[i], list.data(), m, false, position, velocity,
-                           rates, mark);
-        // The neighbours after i (the list is in sorted order): their terms.
-        const std::uint32_t* after = std::upper_bound(list.data(), list.data() + m, i);
-        const std::uint32_t count = static_cast<std::uint32_t>(list.data() + m - after);
-        if (count > 0) {
-          const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
-          for (std::uint32_t k0 = 0; k0 < count; k0 += kChunk) {
-            const std::uint32_t len = std::min(count - k0, kChunk);
-            fill_block<D, T>(ri, a, after + k0, len, false, position, velocity, density, pressure_term,
-                             sound, kind, block);
-            boundary_pairs_once_dispatch(c, kernel, block, len, targets, max_mu_local);
-          }
+        for (std::uint32_t k = 0; k < m; ++k) mark(list[k]);
+        // Its own density rate from all of them, and the terms of those
+        // after i (the list is in sorted order), by blocks.
+        const std::uint32_t later =
+            static_cast<std::uint32_t>(std::upper_bound(list.data(), list.data() + m, i) - list.data());
+        const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
+        for (std::uint32_t k0 = 0; k0 < m; k0 += kChunk) {
+          const std::uint32_t len = std::min(m - k0, kChunk);
+          fill_block<D, T>(ri, a, list.data() + k0, len, false, position, velocity, density, pressure_term,
+                           sound, kind, block);
+          boundary_pairs_once_dispatch(c, kernel, block, len, later > k0 ? std::min(later - k0, len) : 0,
+                                       targets, rates.density_rate, max_mu_local);
         }
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;

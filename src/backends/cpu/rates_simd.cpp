@@ -63,9 +63,11 @@ DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_FLUID_PAIRS_ONCE)
 #define DAMSPH_BOUNDARY_PAIRS_ONCE(D, KERNEL, T)                                                   \
   DAMSPH_SIMD_CLONES void boundary_pairs_once_dispatch(                                            \
       const PairConstants<D, T>& c, const KERNEL<D, T>& kernel,                                    \
-      fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m,                               \
-      const fast_rates_detail::PairOnceTargets<D, T>& to, Real& max_sound_mu) {                    \
-    fast_rates_detail::boundary_pairs_once<D, T>(c, kernel, blk, m, to, max_sound_mu);             \
+      fast_rates_detail::NeighbourBlock<D, T>& blk, std::uint32_t m, std::uint32_t later,          \
+      const fast_rates_detail::PairOnceTargets<D, T>& to, Real& density_rate,                      \
+      Real& max_sound_mu) {                                                                        \
+    fast_rates_detail::boundary_pairs_once<D, T>(c, kernel, blk, m, later, to, density_rate,       \
+                                                 max_sound_mu);                                    \
   }
 DAMSPH_FOR_EACH_FLUID_PAIRS(DAMSPH_BOUNDARY_PAIRS_ONCE)
 
