@@ -230,6 +230,46 @@ TEST(PairOnceLoop, DenseClusterMatchesReference) {
   });
 }
 
+/// The dense cluster with every 10th particle a wall particle: each of those
+/// 70 has 630 fluid neighbours, so its pairs fill the neighbour block
+/// (kChunk 256) three times over, and its density rate, summed across the
+/// blocks, must still be the gather loop's to the bit; the fluid rates as
+/// in the dense cluster, the time step to the bit.
+TEST(PairOnceLoop, DenseClusterWithWallParticlesMatchesReference) {
+  const FusedRowsRestorer restore;
+  PhysicsParams<3> params = params_for<3>(1, 2, false, 0.01);
+  ParticleArrays<3> initial = testing_support::dense_cluster(params.h);
+  for (std::size_t k = 0; k < initial.size(); k += 10) initial.kind[k] = ParticleKind::FixedBound;
+  const auto shape = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{0.5, 0.5, 0.5}}, 2 * params.h, 2);
+  for (PairPrecision precision : {PairPrecision::Double, PairPrecision::Mixed}) {
+    SCOPED_TRACE(precision == PairPrecision::Double ? "double pair terms" : "mixed pair terms");
+    params.pair_precision = precision;
+    const Evaluated<3> reference = evaluate(initial, shape, params, CpuForceLoop::Reference);
+    testing_support::for_each_row_variant([&] {
+      const Evaluated<3> once = evaluate(initial, shape, params, CpuForceLoop::PairOnce);
+      const ParticleArrays<3>& a = once.particles;
+      const ParticleArrays<3>& b = reference.particles;
+      int walls = 0;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a.id[k], b.id[k]);
+        if (a.kind[k] == ParticleKind::Fluid) continue;
+        ++walls;
+        ASSERT_EQ(a.density_rate_at(k), b.density_rate_at(k)) << "k " << k;
+        ASSERT_NE(a.density_rate_at(k), 0.0) << "k " << k;  // the sums are not empty
+      }
+      EXPECT_EQ(walls, 70);
+      const auto [acc_scale, rate_scale] = rate_scales(b);
+      const auto [da, dr] = max_differences(a, b);
+      // As in the dense cluster: float terms scattered (mixed), or double
+      // sums in another order (1e-12, a margin of ~30 for 700 terms).
+      const Real bound = precision == PairPrecision::Double ? 1e-12 : kScatteredFloatSum;
+      EXPECT_LT(da, bound * acc_scale);
+      EXPECT_LT(dr, bound * rate_scale);
+      EXPECT_EQ(once.summary.min_courant_dt, reference.summary.min_courant_dt);
+    });
+  }
+}
+
 /// A NaN density (a blow-up) reaches the rates of its particle and of its
 /// neighbours; the summary names the same particle as the gather loop's (the
 /// last one in sorted order with a non-finite rate), from threads' partial

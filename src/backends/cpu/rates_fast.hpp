@@ -161,6 +161,10 @@ using RowToBlock = std::uint32_t (*)(const Vec<D>& x, const PairSide<D>& a,
 /// to the block's index (the pair-once loop).
 template <int D>
 RowToBlock<D> row_to_block(RowSimd s, bool indexed = false);
+/// row_to_block, indexed, for the fluid candidates only (the pair-once
+/// loop's boundary particles); null for Scalar.
+template <int D>
+RowToBlock<D> fluid_row_to_block(RowSimd s);
 
 /// Tests: whether the fast loop may use row_to_block (default true), so that
 /// the list-and-fill path is checked on a CPU with AVX2 or AVX-512 too.

@@ -24,10 +24,10 @@
 //     (b's mirror pass gathers the same pair). So each pair is evaluated
 //     once: a fluid pair and a (boundary, later fluid) pair here or in A, a
 //     (fluid, later boundary) pair by the fluid particle.
-//  Both scatter, and A marks, race-free without atomics: tiles of 2 reach cells per axis,
-//  processed in 2^D colours, one colour at a time; a particle writes only
-//  to particles within reach cells of its own, so two tiles of one colour
-//  never write to the same particle. The candidate rows are those of the
+//  Both scatter, and A marks, race-free without atomics: tiles of 2 reach
+//  cells per axis, processed in 2^D colours, one colour at a time; a
+//  particle writes only to particles within reach cells of its own, so two
+//  tiles of one colour never write to the same particle. The candidate rows are those of the
 //  particle's sorted cell (not of its current position, which may have
 //  moved since the sort), so the pair relation is symmetric and the writes
 //  stay within reach;
@@ -329,6 +329,8 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const RowFilter<D> vector_filter = row_filter<D>(simd);
   const RowToBlock<D> fused_rows = row_to_block<D>(simd, true);
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
+  const RowToBlock<D> fused_fluid_rows = fluid_row_to_block<D>(simd);
+  const bool fused_fluid = std::is_same_v<T, float> && fused_fluid_rows != nullptr && fused_rows_enabled();
   DerivedFields<D, T>& d = p.template derived<T>();
   prepare_fast_rates(p, grid, params.eos, scratch, d);
   scratch.near_boundary.assign(static_cast<std::size_t>(n), 0);
@@ -405,24 +407,49 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         const Vec<D> ri = position[i];
         Rates<D> rates = zero_rates<D>();
         const auto mark = [&](std::uint32_t j) { near_boundary[j] = 1; };
-        std::uint32_t m = 0;
-        for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
-          if (!any_fluid_cell(fluid_cells, first, last)) return;
-          m = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false, support2,
-                                       vector_filter, begin[first], begin[last], list, distance2, m);
-        });
-        for (std::uint32_t k = 0; k < m; ++k) mark(list[k]);
-        // Its own density rate from all of them, and the terms of those
-        // after i (the list is in sorted order), by blocks.
-        const std::uint32_t later =
-            static_cast<std::uint32_t>(std::upper_bound(list.data(), list.data() + m, i) - list.data());
         const PairSide<D> a{velocity[i], density[i], sound[i], pressure_term[i]};
-        for (std::uint32_t k0 = 0; k0 < m; k0 += kChunk) {
-          const std::uint32_t len = std::min(m - k0, kChunk);
-          fill_block<D, T>(ri, a, list.data() + k0, len, false, position, velocity, density, pressure_term,
-                           sound, kind, block);
-          boundary_pairs_once_dispatch(c, kernel, block, len, later > k0 ? std::min(later - k0, len) : 0,
-                                       targets, rates.density_rate, max_mu_local);
+        // The m fluid neighbours in the block (in sorted order): their
+        // marks, i's own density rate from them and the terms of those
+        // after i.
+        std::uint32_t m = 0;
+        const auto sum_block = [&] {
+          if (m == 0) return;
+          pad_block(block, m);
+          for (std::uint32_t k = 0; k < m; ++k) mark(block.index[k]);
+          const auto later = static_cast<std::uint32_t>(std::upper_bound(block.index, block.index + m, i) -
+                                                        block.index);
+          boundary_pairs_once_dispatch(c, kernel, block, m, later, targets, rates.density_rate, max_mu_local);
+          m = 0;
+        };
+        bool done = false;
+        if constexpr (std::is_same_v<T, float>) {
+          if (fused_fluid) {
+            // Filter and fill in one pass per row (summed whenever the
+            // block may not hold the next piece).
+            for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
+              if (!any_fluid_cell(fluid_cells, first, last)) return;
+              append_in_pieces<kChunk>(begin[first], begin[last], m, sum_block,
+                                       [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
+                return fused_fluid_rows(ri, a, sources, false, support2, pb, pe, block, at);
+              });
+            });
+            sum_block();
+            done = true;
+          }
+        }
+        if (!done) {
+          std::uint32_t count = 0;
+          for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
+            if (!any_fluid_cell(fluid_cells, first, last)) return;
+            count = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false, support2,
+                                             vector_filter, begin[first], begin[last], list, distance2, count);
+          });
+          for (std::uint32_t k0 = 0; k0 < count; k0 += kChunk) {
+            m = std::min(count - k0, kChunk);
+            fill_block<D, T>(ri, a, list.data() + k0, m, false, position, velocity, density, pressure_term,
+                             sound, kind, block);
+            sum_block();
+          }
         }
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;

@@ -420,7 +420,8 @@ DAMSPH_AVX2 inline void append_kept8(float* field, std::uint32_t m, __m256i perm
 
 // The pointers and broadcast values of row_to_block_avx2, as locals (the
 // intrinsics' stores may alias anything: see row_to_block_avx512).
-template <int D, bool Indexed>
+// FluidOnly: fluid candidates only (a boundary particle's pairs).
+template <int D, bool Indexed, bool FluidOnly>
 struct RowToBlockAvx2 {
   __m256d sign, limit, xa[D], va[D], rho_a, pt_a;
   const Real* coordinate[D];
@@ -440,7 +441,8 @@ struct RowToBlockAvx2 {
     const __m256d r2_lo = distance2_avx2<D, Whole>(xa, sign, coordinate, k, left, d_lo);
     const __m256d r2_hi = distance2_avx2<D, Whole>(xa, sign, coordinate, k + 4, left_hi, d_hi);
     const unsigned live = left >= 8 ? 0xffu : (1u << left) - 1u;
-    const unsigned keep = (within_support(r2_lo, limit, 0xfu) | (within_support(r2_hi, limit, 0xfu) << 4)) & live;
+    unsigned keep = (within_support(r2_lo, limit, 0xfu) | (within_support(r2_hi, limit, 0xfu) << 4)) & live;
+    if constexpr (FluidOnly) keep &= fluid_bits(kind, k, size, 8);
     if (keep == 0) return m;
     const __m256i perm =
         _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(kCompress8.lane[keep])));
@@ -487,12 +489,12 @@ struct RowToBlockAvx2 {
 // (rare, so the branch is predicted), the others are appended without a
 // branch. Groups that lie inside the arrays (all but near the end of
 // them) are read with whole loads, the others with masked ones.
-template <int D, bool Indexed>
+template <int D, bool Indexed, bool FluidOnly = false>
 DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& a,
                                             const RowSources<D>& src, bool mirrored, Real support2,
                                             std::uint32_t b, std::uint32_t e,
                                             NeighbourBlock<D, float>& blk, std::uint32_t m) {
-  RowToBlockAvx2<D, Indexed> r;
+  RowToBlockAvx2<D, Indexed, FluidOnly> r;
   r.sign = _mm256_set1_pd(D == 3 && mirrored ? -1.0 : 1.0);
   r.limit = _mm256_set1_pd(support2);
   for (int c = 0; c < D; ++c) {
@@ -560,6 +562,12 @@ RowToBlock<D> row_to_block(RowSimd s, bool indexed) {
     default: return nullptr;
   }
 }
+// The AVX2 version on an AVX-512 CPU too (which runs AVX2): the one tested
+// on the AVX2 machines.
+template <int D>
+RowToBlock<D> fluid_row_to_block(RowSimd s) {
+  return s == RowSimd::Scalar ? nullptr : &row_to_block_avx2<D, true, true>;
+}
 #else
 bool row_simd_supported(RowSimd s) { return s == RowSimd::Scalar; }
 template <int D>
@@ -570,12 +578,18 @@ template <int D>
 RowToBlock<D> row_to_block(RowSimd, bool) {
   return nullptr;
 }
+template <int D>
+RowToBlock<D> fluid_row_to_block(RowSimd) {
+  return nullptr;
+}
 #endif
 
 template RowFilter<2> row_filter<2>(RowSimd);
 template RowFilter<3> row_filter<3>(RowSimd);
 template RowToBlock<2> row_to_block<2>(RowSimd, bool);
 template RowToBlock<3> row_to_block<3>(RowSimd, bool);
+template RowToBlock<2> fluid_row_to_block<2>(RowSimd);
+template RowToBlock<3> fluid_row_to_block<3>(RowSimd);
 
 const char* row_simd_name(RowSimd s) {
   switch (s) {
