@@ -27,10 +27,10 @@
 //  Both scatter, and A marks, race-free without atomics: tiles of 2 reach
 //  cells per axis, processed in 2^D colours, one colour at a time; a
 //  particle writes only to particles within reach cells of its own, so two
-//  tiles of one colour never write to the same particle. The candidate rows are those of the
-//  particle's sorted cell (not of its current position, which may have
-//  moved since the sort), so the pair relation is symmetric and the writes
-//  stay within reach;
+//  tiles of one colour never write to the same particle. The candidate
+//  rows are those of the particle's sorted cell (not of its current
+//  position, which may have moved since the sort), so the pair relation is
+//  symmetric and the writes stay within reach;
 //  C. each fluid particle's sums become its rates (gravity added), and the
 //     time step's reductions.
 // Every particle's accumulators receive their terms in a fixed order (per
@@ -421,36 +421,25 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           boundary_pairs_once_dispatch(c, kernel, block, m, later, targets, rates.density_rate, max_mu_local);
           m = 0;
         };
-        bool done = false;
-        if constexpr (std::is_same_v<T, float>) {
-          if (fused_fluid) {
-            // Filter and fill in one pass per row (summed whenever the
-            // block may not hold the next piece).
-            for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
-              if (!any_fluid_cell(fluid_cells, first, last)) return;
-              append_in_pieces<kChunk>(begin[first], begin[last], m, sum_block,
-                                       [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
-                return fused_fluid_rows(ri, a, sources, false, support2, pb, pe, block, at);
-              });
-            });
-            sum_block();
-            done = true;
-          }
-        }
-        if (!done) {
-          std::uint32_t count = 0;
-          for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
-            if (!any_fluid_cell(fluid_cells, first, last)) return;
-            count = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false, support2,
-                                             vector_filter, begin[first], begin[last], list, distance2, count);
+        // Its rows' fluid candidates, filtered and filled in one pass per
+        // row where the fused filter runs, else by list and fill_block
+        // (the same block); summed whenever the block may not hold the next
+        // piece, and at the end.
+        for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
+          if (!any_fluid_cell(fluid_cells, first, last)) return;
+          append_in_pieces<kChunk>(begin[first], begin[last], m, sum_block,
+                                   [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
+            if constexpr (std::is_same_v<T, float>) {
+              if (fused_fluid) return fused_fluid_rows(ri, a, sources, false, support2, pb, pe, block, at);
+            }
+            const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false,
+                                                             support2, vector_filter, pb, pe, list, distance2, 0);
+            fill_block<D, T>(ri, a, list.data(), k, false, position, velocity, density, pressure_term, sound,
+                             kind, block, at);
+            return at + k;
           });
-          for (std::uint32_t k0 = 0; k0 < count; k0 += kChunk) {
-            m = std::min(count - k0, kChunk);
-            fill_block<D, T>(ri, a, list.data() + k0, m, false, position, velocity, density, pressure_term,
-                             sound, kind, block);
-            sum_block();
-          }
-        }
+        });
+        sum_block();
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;
           mirror_point[1] = -ri[1];
