@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "app/standard_cases.hpp"
@@ -157,111 +158,244 @@ void expect_same_row_lists() {
 TEST(FastLoop, VectorRowFilterEqualsScalar2D) { expect_same_row_lists<2>(); }
 TEST(FastLoop, VectorRowFilterEqualsScalar3D) { expect_same_row_lists<3>(); }
 
-/// Each filter-and-fill the CPU has (AVX2, AVX-512) against the scalar
-/// filter_row + fill_block on random rows: the same block, field for field
-/// and bit for bit, for every row length (tails of 0 to 7) and start, with
-/// and without the mirror, appended after earlier pairs. The candidates'
-/// fields are random, so a lane taken from the wrong candidate shows.
+/// Random candidates for the filter-and-fill tests: n particles in a box of
+/// 0.1 m (a support of 0.035 m keeps about a tenth of them), random fields,
+/// a third of them boundary particles. The arrays have exactly n entries:
+/// the vector fills must read nothing past them.
+template <int D>
+struct RandomCandidates {
+  explicit RandomCandidates(std::uint32_t count, unsigned seed) : n(count) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<Real> u(-1, 1);
+    for (auto& c : coordinate) c.resize(n);
+    position.resize(n);
+    velocity.resize(n);
+    density.resize(n);
+    pressure_term.resize(n);
+    sound.resize(n);
+    kind.resize(n);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      for (int a = 0; a < D; ++a) {
+        coordinate[a][k] = position[k][a] = 0.05 * u(rng);
+        velocity[k][a] = u(rng);
+      }
+      density[k] = 1000 * (1 + 0.01 * u(rng));
+      pressure_term[k] = static_cast<float>(0.4 * (1 + u(rng)));
+      sound[k] = static_cast<float>(20 * (1 + 0.01 * u(rng)));
+      kind[k] = u(rng) > -0.4 ? ParticleKind::Fluid : ParticleKind::FixedBound;
+    }
+    for (int a = 0; a < D; ++a) coords[a] = src.coordinate[a] = coordinate[a].data();
+    src.velocity = velocity.data();
+    src.density = density.data();
+    src.pressure_term = pressure_term.data();
+    src.sound = sound.data();
+    src.kind = kind.data();
+    src.size = n;
+    for (int a = 0; a < D; ++a) {
+      x[a] = 0.01 * (a + 1);
+      side.velocity[a] = 0.3 * (a + 1);
+    }
+    side.density = 1003.5;
+    side.sound_speed = 20.1;
+    side.pressure_term = 0.45;
+  }
+  /// The list and fill_block of the candidates [b, e) of the kinds selected, at `at`.
+  std::uint32_t list_and_fill(fast_rates_detail::KindSelect kinds, bool mirrored, std::uint32_t b,
+                              std::uint32_t e, fast_rates_detail::NeighbourBlock<D, float>& blk,
+                              std::uint32_t at) const {
+    using fast_rates_detail::KindSelect;
+    std::vector<std::uint32_t> list(n + 8);
+    std::vector<Real> r2(n);
+    const std::uint32_t m =
+        kinds == KindSelect::Fluid
+            ? fast_rates_detail::filter_row<D, KindSelect::Fluid>(x, coords, kind.data(), mirrored, support2, b,
+                                                                  e, r2.data(), list.data(), 0)
+            : fast_rates_detail::filter_row<D, KindSelect::Any>(x, coords, kind.data(), mirrored, support2, b, e,
+                                                                r2.data(), list.data(), 0);
+    fast_rates_detail::fill_block<D, float>(x, side, list.data(), m, mirrored, position.data(), velocity.data(),
+                                            density.data(), pressure_term.data(), sound.data(), kind.data(),
+                                            blk, at);
+    return at + m;
+  }
+
+  std::uint32_t n;
+  std::vector<Real> coordinate[D];
+  std::vector<Vec<D>> position, velocity;
+  std::vector<Real> density;
+  std::vector<float> pressure_term, sound;
+  std::vector<ParticleKind> kind;
+  fast_rates_detail::RowSources<D> src{};
+  const Real* coords[D];
+  Vec<D> x;
+  PairSide<D> side{};
+  Real support2 = 0.035 * 0.035;
+};
+
+/// The filter-and-fill variants the CPU has: (name, function, the kinds it
+/// keeps, whether it writes the index).
+template <int D>
+struct RowsToBlockVariant {
+  const char* name;
+  fast_rates_detail::RowsToBlock<D> fill;
+  fast_rates_detail::KindSelect kinds;
+  bool indexed;
+};
+template <int D>
+std::vector<RowsToBlockVariant<D>> rows_to_block_variants() {
+  using namespace fast_rates_detail;
+  std::vector<RowsToBlockVariant<D>> v;
+  for (const RowSimd simd : supported_row_simd()) {
+    if (!rows_to_block<D>(simd)) continue;
+    v.push_back({row_simd_name(simd), rows_to_block<D>(simd, false), KindSelect::Any, false});
+    v.push_back({row_simd_name(simd), rows_to_block<D>(simd, true), KindSelect::Any, true});
+    v.push_back({row_simd_name(simd), fluid_rows_to_block<D>(simd), KindSelect::Fluid, true});
+  }
+  return v;
+}
+
+/// Every field of blk from pair k on (and a's scalars) set to a value no
+/// fill writes.
+template <int D>
+void poison_from(fast_rates_detail::NeighbourBlock<D, float>& blk, std::uint32_t k) {
+  for (std::uint32_t q = k; q < blk.kChunk; ++q) {
+    for (int c = 0; c < D; ++c) blk.rab[c][q] = blk.vab[c][q] = -7.5f;
+    blk.rho_b[q] = blk.rho_diff[q] = blk.rho_sum[q] = blk.pressure_sum[q] = blk.sound_b[q] = blk.fluid[q] = -7.5f;
+    blk.index[q] = 0xFFFFFFFFu;
+  }
+  blk.rho_a = blk.sound_a = -1.0f;  // each fill writes a's scalars
+}
+
+/// The fields of two blocks over [0, m), bit for bit.
+template <int D>
+void each_block_field(const fast_rates_detail::NeighbourBlock<D, float>& lhs,
+                      const fast_rates_detail::NeighbourBlock<D, float>& rhs, std::uint32_t m, bool indexed,
+                      const std::string& where) {
+  const auto same = [&](const float* want, const float* have, const char* field) {
+    for (std::uint32_t k = 0; k < m; ++k)
+      ASSERT_EQ(std::memcmp(want + k, have + k, sizeof(float)), 0)
+          << field << " pair " << k << " (" << where << "): " << want[k] << " vs " << have[k];
+  };
+  for (int c = 0; c < D; ++c) {
+    same(lhs.rab[c], rhs.rab[c], "rab");
+    same(lhs.vab[c], rhs.vab[c], "vab");
+  }
+  same(lhs.rho_b, rhs.rho_b, "rho_b");
+  same(lhs.rho_diff, rhs.rho_diff, "rho_diff");
+  same(lhs.rho_sum, rhs.rho_sum, "rho_sum");
+  same(lhs.pressure_sum, rhs.pressure_sum, "pressure_sum");
+  same(lhs.sound_b, rhs.sound_b, "sound_b");
+  same(lhs.fluid, rhs.fluid, "fluid");
+  if (indexed) {
+    for (std::uint32_t k = 0; k < m; ++k) ASSERT_EQ(lhs.index[k], rhs.index[k]) << "index pair " << k << " (" << where << ")";
+  }
+  ASSERT_EQ(lhs.rho_a, rhs.rho_a);
+  ASSERT_EQ(lhs.sound_a, rhs.sound_a);
+}
+
+/// Each filter-and-fill the CPU has (AVX2, AVX-512; plain, indexed and
+/// fluid-only) against the scalar filter_row + fill_block on random rows:
+/// the same block, field for field and bit for bit, for every row length
+/// (tails of 0 to 7) and start, with and without the mirror, appended after
+/// earlier pairs. The candidates' fields are random, so a lane taken from
+/// the wrong candidate shows.
 template <int D>
 void expect_same_row_blocks() {
   using Block = fast_rates_detail::NeighbourBlock<D, float>;
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<Real> u(-1, 1);
   const std::uint32_t n = 200;  // a row of up to n candidates fits a block (kChunk 256)
-  std::vector<Real> coordinate[D];
-  for (auto& c : coordinate) c.resize(n);
-  std::vector<Vec<D>> position(n), velocity(n);
-  std::vector<Real> density(n);
-  std::vector<float> pressure_term(n), sound(n);
-  std::vector<ParticleKind> kind(n);  // exactly n: nothing may be read past it
-  for (std::uint32_t k = 0; k < n; ++k) {
-    for (int a = 0; a < D; ++a) {
-      coordinate[a][k] = position[k][a] = 0.05 * u(rng);
-      velocity[k][a] = u(rng);
-    }
-    density[k] = 1000 * (1 + 0.01 * u(rng));
-    pressure_term[k] = static_cast<float>(0.4 * (1 + u(rng)));
-    sound[k] = static_cast<float>(20 * (1 + 0.01 * u(rng)));
-    kind[k] = u(rng) > -0.4 ? ParticleKind::Fluid : ParticleKind::FixedBound;
-  }
-  fast_rates_detail::RowSources<D> src{};
-  const Real* coords[D];
-  for (int a = 0; a < D; ++a) coords[a] = src.coordinate[a] = coordinate[a].data();
-  src.velocity = velocity.data();
-  src.density = density.data();
-  src.pressure_term = pressure_term.data();
-  src.sound = sound.data();
-  src.kind = kind.data();
-  src.size = n;
-  Vec<D> x;
-  for (int a = 0; a < D; ++a) x[a] = 0.01 * (a + 1);
-  PairSide<D> side{};
-  for (int a = 0; a < D; ++a) side.velocity[a] = 0.3 * (a + 1);
-  side.density = 1003.5;
-  side.sound_speed = 20.1;
-  side.pressure_term = 0.45;
-  const Real support2 = 0.035 * 0.035;
-  bool any = false;
+  const RandomCandidates<D> cand(n, 17);
+  const auto variants = rows_to_block_variants<D>();
   std::size_t kept = 0;
-  for (const fast_rates_detail::RowSimd simd : supported_row_simd()) {
-    const fast_rates_detail::RowToBlock<D> to_block = fast_rates_detail::row_to_block<D>(simd);
-    if (!to_block) continue;
-    any = true;
-    SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
+  for (const auto& variant : variants) {
+    SCOPED_TRACE(std::string(variant.name) + (variant.indexed ? ", indexed" : "") +
+                 (variant.kinds == fast_rates_detail::KindSelect::Fluid ? ", fluid only" : ""));
     static Block expected, got;  // static: 14 KB each, off the stack
     for (const bool mirrored : {false, true})
       for (std::uint32_t b = 0; b < 9; ++b)
         // Row ends every 13 (all tails mod 8), and the array's end (the
         // vector filters must read nothing past it).
         for (std::uint32_t e = b; e <= n; e = (e == n ? n + 1 : std::min<std::uint32_t>(e + 13, n))) {
-          std::vector<std::uint32_t> list(n + 8);
-          std::vector<Real> r2(n);
-          const std::uint32_t m = fast_rates_detail::filter_row<D, fast_rates_detail::KindSelect::Any>(
-              x, coords, kind.data(), mirrored, support2, b, e, r2.data(), list.data(), 0);
           // 5 earlier pairs (the same in both blocks), then the row's.
           const std::uint32_t m0 = 5;
-          fast_rates_detail::fill_block<D, float>(x, side, list.data(), m, mirrored, position.data(),
-                                                  velocity.data(), density.data(), pressure_term.data(),
-                                                  sound.data(), kind.data(), expected);
+          cand.list_and_fill(variant.kinds, mirrored, 0, 40, expected, 0);
           std::memcpy(&got, &expected, sizeof got);
-          // expected: the row's pairs after m0 copies of the first ones
-          // (fill_block writes from 0; shift it by m0).
-          Block shifted = expected;
-          // Every field of two blocks, with its name.
-          const auto each_field = [](Block& lhs, const Block& rhs, const auto& f) {
-            for (int c = 0; c < D; ++c) {
-              f(lhs.rab[c], rhs.rab[c], "rab");
-              f(lhs.vab[c], rhs.vab[c], "vab");
-            }
-            f(lhs.rho_b, rhs.rho_b, "rho_b");
-            f(lhs.rho_diff, rhs.rho_diff, "rho_diff");
-            f(lhs.rho_sum, rhs.rho_sum, "rho_sum");
-            f(lhs.pressure_sum, rhs.pressure_sum, "pressure_sum");
-            f(lhs.sound_b, rhs.sound_b, "sound_b");
-            f(lhs.fluid, rhs.fluid, "fluid");
-          };
-          each_field(shifted, expected, [&](float* to, const float* from, const char*) {
-            for (std::uint32_t k = 0; k < m; ++k) to[m0 + k] = from[k];
-          });
-          got.rho_a = got.sound_a = -1.0f;  // each fill writes a's scalars
-          const std::uint32_t mg = to_block(x, side, src, mirrored, support2, b, e, got, m0);
-          ASSERT_EQ(mg, m0 + m) << "b " << b << " e " << e;
-          ASSERT_EQ(got.rho_a, expected.rho_a);
-          ASSERT_EQ(got.sound_a, expected.sound_a);
-          each_field(shifted, got, [&](const float* want, const float* have, const char* field) {
-            for (std::uint32_t k = 0; k < m0 + m; ++k)
-              ASSERT_EQ(std::memcmp(want + k, have + k, sizeof(float)), 0)
-                  << field << " pair " << k << " (b " << b << ", e " << e << "): " << want[k] << " vs " << have[k];
-          });
-          kept += m;
+          poison_from(got, m0);  // what the fill must write
+          const std::uint32_t me = cand.list_and_fill(variant.kinds, mirrored, b, e, expected, m0);
+          fast_rates_detail::CandidateRows rows;
+          rows.add(b, e);
+          auto at = fast_rates_detail::RowsCursor::start(rows);
+          const std::uint32_t mg = variant.fill(cand.x, cand.side, cand.src, mirrored, cand.support2, rows, at, got, m0);
+          ASSERT_TRUE(at.done(rows));
+          ASSERT_EQ(mg, me) << "b " << b << " e " << e;
+          each_block_field<D>(expected, got, me, variant.indexed, "b " + std::to_string(b) + ", e " + std::to_string(e));
+          kept += me - m0;
         }
   }
-  if (!any) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: filter, list and fill_block run";
+  if (variants.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: filter, list and fill_block run";
   EXPECT_GT(kept, 1000u);  // not vacuous: rows do hold neighbours
+}
+
+/// The same over many rows in one call, more pairs than a block holds: the
+/// fill returns where the next piece may not fit, and after the caller has
+/// emptied the block goes on from there; at each return its block equals
+/// the one append_rows_in_pieces builds with the list and fill_block (the
+/// pair-once and fast loops' scalar path), so the blocks are summed at the
+/// same points.
+template <int D>
+void expect_same_blocks_over_rows() {
+  using Block = fast_rates_detail::NeighbourBlock<D, float>;
+  const std::uint32_t n = 2000;
+  RandomCandidates<D> cand(n, 29);
+  cand.support2 = 0.06 * 0.06;  // about half the candidates kept: several blocks per call
+  const auto variants = rows_to_block_variants<D>();
+  std::mt19937 rng(5);
+  std::size_t flushes = 0;
+  for (const auto& variant : variants) {
+    SCOPED_TRACE(std::string(variant.name) + (variant.indexed ? ", indexed" : "") +
+                 (variant.kinds == fast_rates_detail::KindSelect::Fluid ? ", fluid only" : ""));
+    static Block expected, got;
+    for (int trial = 0; trial < 40; ++trial) {
+      // Up to kMax rows of random starts and lengths (up to 600: pieces of
+      // 248), some empty.
+      fast_rates_detail::CandidateRows rows;
+      const auto count = std::uniform_int_distribution<std::uint32_t>(1, fast_rates_detail::CandidateRows::kMax)(rng);
+      for (std::uint32_t r = 0; r < count; ++r) {
+        const std::uint32_t b = std::uniform_int_distribution<std::uint32_t>(0, n - 1)(rng);
+        const std::uint32_t len = std::uniform_int_distribution<std::uint32_t>(0, trial % 2 ? 600 : 40)(rng);
+        rows.add(b, std::min(n, b + len));
+      }
+      const bool mirrored = trial % 3 == 0;
+      auto at_expected = fast_rates_detail::RowsCursor::start(rows);
+      auto at_got = at_expected;
+      std::uint32_t m_expected = 3, m_got = 3;  // a few pairs already in the block
+      cand.list_and_fill(variant.kinds, mirrored, 0, 40, expected, 0);
+      std::memcpy(&got, &expected, sizeof got);
+      poison_from(got, m_got);
+      while (true) {
+        m_expected = fast_rates_detail::append_rows_in_pieces<Block::kChunk>(
+            rows, at_expected, m_expected, [&](std::uint32_t b, std::uint32_t e, std::uint32_t at) {
+              return cand.list_and_fill(variant.kinds, mirrored, b, e, expected, at);
+            });
+        m_got = variant.fill(cand.x, cand.side, cand.src, mirrored, cand.support2, rows, at_got, got, m_got);
+        ASSERT_EQ(m_got, m_expected) << "trial " << trial;
+        ASSERT_EQ(at_got.row, at_expected.row);
+        ASSERT_EQ(at_got.k, at_expected.k);
+        each_block_field<D>(expected, got, m_expected, variant.indexed, "trial " + std::to_string(trial));
+        if (at_got.done(rows)) break;
+        ASSERT_LE(m_got, Block::kChunk);
+        ++flushes;
+        m_expected = m_got = 0;  // the caller sums and empties the block
+        poison_from(got, 0);
+      }
+    }
+  }
+  if (variants.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: filter, list and fill_block run";
+  EXPECT_GT(flushes, 20u);  // not vacuous: the calls do stop for full blocks
 }
 
 TEST(FastLoop, VectorRowBlockEqualsListAndFill2D) { expect_same_row_blocks<2>(); }
 TEST(FastLoop, VectorRowBlockEqualsListAndFill3D) { expect_same_row_blocks<3>(); }
+TEST(FastLoop, VectorBlocksOverRowsEqualListAndFill2D) { expect_same_blocks_over_rows<2>(); }
+TEST(FastLoop, VectorBlocksOverRowsEqualListAndFill3D) { expect_same_blocks_over_rows<3>(); }
 
 /// 700 fluid particles packed into one cell of h: every particle has 699
 /// neighbours in one row of cells, more than a neighbour block holds, so the

@@ -145,28 +145,76 @@ struct RowSources {
 template <int D, class T>
 struct NeighbourBlock;
 
+/// The candidate rows of one particle, in order: [b[r], e[r]) for r < count
+/// (empty rows left out). A particle has at most (2 reach + 1)^(D - 1) rows:
+/// 25 with cells of h in 3D; kMax bounds one call of RowsToBlock, a caller
+/// with more rows passes them in several.
+struct CandidateRows {
+  static constexpr std::uint32_t kMax = 25;
+  std::uint32_t b[kMax], e[kMax];
+  std::uint32_t count = 0;
+  bool full() const { return count == kMax; }
+  void add(std::uint32_t first, std::uint32_t last) {
+    if (first >= last) return;
+    b[count] = first;
+    e[count] = last;
+    ++count;
+  }
+};
+
+/// Where an append over CandidateRows stopped: candidate k of row `row`
+/// (row == count: done).
+struct RowsCursor {
+  std::uint32_t row, k;
+  static RowsCursor start(const CandidateRows& rows) { return {0, rows.count > 0 ? rows.b[0] : 0}; }
+  bool done(const CandidateRows& rows) const { return row >= rows.count; }
+};
+
+/// Feeds the candidates of `rows`, from `at` on, to append(b', e', m), which
+/// appends their pairs to a block from m on and returns the new count, in
+/// pieces of up to kChunk - 8 candidates (the 8 entries a vector append may
+/// write past the ones it keeps): returns m after the last row, or as soon
+/// as the next piece may not fit (m + len + 8 > kChunk), with `at` naming
+/// that piece; the caller then sums and empties the block and calls again.
+template <std::uint32_t kChunk, class Append>
+inline std::uint32_t append_rows_in_pieces(const CandidateRows& rows, RowsCursor& at, std::uint32_t m,
+                                           Append&& append) {
+  while (at.row < rows.count) {
+    const std::uint32_t e = rows.e[at.row];
+    while (at.k < e) {
+      const std::uint32_t len = std::min(e - at.k, kChunk - 8);
+      if (m + len + 8 > kChunk) return m;
+      m = append(at.k, at.k + len, m);
+      at.k += len;
+    }
+    if (++at.row < rows.count) at.k = rows.b[at.row];
+  }
+  return m;
+}
+
 /// Filter and fill in one pass (AVX2 or AVX-512, rates_simd.cpp): appends
 /// to blk, from position m on, the pairs of fluid particle a (at x) with the
-/// candidates [b, e) within the support, in order: the same candidates as
-/// filter_row keeps and each field as fill_block forms it, so the same block.
-/// It stores whole vectors: blk must have room for m + (e - b) + 8.
+/// candidates of `rows` within the support, from `at` on, in the pieces of
+/// append_rows_in_pieces (and returns where it does): the same candidates as
+/// filter_row keeps and each field as fill_block forms it, so the same block
+/// as the list and fill_block. a's broadcasts are formed once per call.
 template <int D>
-using RowToBlock = std::uint32_t (*)(const Vec<D>& x, const PairSide<D>& a,
-                                     const RowSources<D>& src, bool mirrored, Real support2,
-                                     std::uint32_t b, std::uint32_t e,
-                                     NeighbourBlock<D, float>& blk, std::uint32_t m);
-
+using RowsToBlock = std::uint32_t (*)(const Vec<D>& x, const PairSide<D>& a,
+                                      const RowSources<D>& src, bool mirrored, Real support2,
+                                      const CandidateRows& rows, RowsCursor& at,
+                                      NeighbourBlock<D, float>& blk, std::uint32_t m);
 /// The filter-and-fill for float pair terms for s (null for Scalar: then
 /// filter, list and fill_block run); indexed: it also writes each pair's b
 /// to the block's index (the pair-once loop).
 template <int D>
-RowToBlock<D> row_to_block(RowSimd s, bool indexed = false);
-/// row_to_block, indexed, for the fluid candidates only (the pair-once
-/// loop's boundary particles); null for Scalar.
+RowsToBlock<D> rows_to_block(RowSimd s, bool indexed = false);
+/// rows_to_block, indexed, for the fluid candidates only (the pair-once
+/// loop's boundary particles); the AVX2 version on an AVX-512 CPU too (the
+/// one tested on the AVX2 machines); null for Scalar.
 template <int D>
-RowToBlock<D> fluid_row_to_block(RowSimd s);
+RowsToBlock<D> fluid_rows_to_block(RowSimd s);
 
-/// Tests: whether the fast loop may use row_to_block (default true), so that
+/// Tests: whether the fast loops may use rows_to_block (default true), so that
 /// the list-and-fill path is checked on a CPU with AVX2 or AVX-512 too.
 void set_fused_rows_enabled(bool enabled);
 bool fused_rows_enabled();
@@ -249,22 +297,6 @@ struct NeighbourBlock {
   // loop's terms of b; c_a + c_b)
   T rho_a, sound_a;
 };
-
-/// Feeds the candidates [b, e) to append(b', e', m), which appends their
-/// pairs to a block from m on and returns the new count, in pieces that fit
-/// the block with the 8 entries a vector append may write past the ones it
-/// keeps; calls flush() first whenever the next piece may not fit (flush
-/// sums the block and sets m to 0).
-template <std::uint32_t kChunk, class Flush, class Append>
-inline void append_in_pieces(std::uint32_t b, std::uint32_t e, std::uint32_t& m, Flush&& flush,
-                             Append&& append) {
-  while (b < e) {
-    const std::uint32_t len = std::min(e - b, kChunk - 8);
-    if (m + len + 8 > kChunk) flush();
-    m = append(b, b + len, m);
-    b += len;
-  }
-}
 
 /// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
 /// terms are computed and not summed (valid values: no division by zero).
@@ -565,7 +597,7 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const RowSimd simd = row_simd();
   const RowFilter<D> vector_filter = row_filter<D>(simd);
-  const RowToBlock<D> fused_rows = row_to_block<D>(simd);
+  const RowsToBlock<D> fused_rows = rows_to_block<D>(simd);
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
   // The derived fields in T (ParticleArrays::use_derived of it first).
   DerivedFields<D, T>& d = p.template derived<T>();
@@ -640,22 +672,32 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
       bool done = false;  // the pairs summed by the fused path
       if constexpr (std::is_same_v<T, float>) {
         if (i_fluid && vectorised && fused) {
-          // Filter and fill in one pass per row, into the block; the block
-          // is summed whenever it may not hold the next row, and at the end:
-          // the pairs in list order, the direct ones, then the mirrored.
-          constexpr std::uint32_t kChunk = NeighbourBlock<D, T>::kChunk;
+          // Filter and fill in one pass, into the block; the block is
+          // summed whenever it may not hold the next piece of a row, and at
+          // the end: the pairs in list order, the direct ones, then the
+          // mirrored.
           std::uint32_t m = 0;
           const auto sum_block = [&] {
             pad_block(block, m);
             fluid_pairs_dispatch(c, kernel, block, m, rates);
             m = 0;
           };
+          CandidateRows rows;
+          const auto append = [&](bool mirrored) {
+            RowsCursor at = RowsCursor::start(rows);
+            while (true) {
+              m = fused_rows(ri, a, sources, mirrored, support2, rows, at, block, m);
+              if (at.done(rows)) break;
+              sum_block();
+            }
+            rows.count = 0;
+          };
           const auto rows_around = [&](const Vec<D>& point, bool mirrored) {
             for_each_candidate_row<D>(grid.shape, begin, point, [&](std::uint32_t b, std::uint32_t e) {
-              append_in_pieces<kChunk>(b, e, m, sum_block, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
-                return fused_rows(ri, a, sources, mirrored, support2, pb, pe, block, at);
-              });
+              rows.add(b, e);
+              if (rows.full()) append(mirrored);
             });
+            append(mirrored);
           };
           rows_around(ri, false);
           if (mirror_pass) rows_around(mirror_point, true);

@@ -327,9 +327,9 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const RowSimd simd = row_simd();
   const RowFilter<D> vector_filter = row_filter<D>(simd);
-  const RowToBlock<D> fused_rows = row_to_block<D>(simd, true);
+  const RowsToBlock<D> fused_rows = rows_to_block<D>(simd, true);
   const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
-  const RowToBlock<D> fused_fluid_rows = fluid_row_to_block<D>(simd);
+  const RowsToBlock<D> fused_fluid_rows = fluid_rows_to_block<D>(simd);
   const bool fused_fluid = std::is_same_v<T, float> && fused_fluid_rows != nullptr && fused_rows_enabled();
   DerivedFields<D, T>& d = p.template derived<T>();
   prepare_fast_rates(p, grid, params.eos, scratch, d);
@@ -421,24 +421,40 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           boundary_pairs_once_dispatch(c, kernel, block, m, later, targets, rates.density_rate, max_mu_local);
           m = 0;
         };
-        // Its rows' fluid candidates, filtered and filled in one pass per
-        // row where the fused filter runs, else by list and fill_block
-        // (the same block); summed whenever the block may not hold the next
-        // piece, and at the end.
+        // Its rows' fluid candidates (rows without fluid left out),
+        // filtered and filled in one pass where the fused filter runs, else
+        // by list and fill_block (the same block); summed whenever the
+        // block may not hold the next piece, and at the end.
+        CandidateRows rows;
+        const auto append = [&] {
+          RowsCursor at = RowsCursor::start(rows);
+          while (true) {
+            bool filled = false;
+            if constexpr (std::is_same_v<T, float>) {
+              if (fused_fluid) {
+                m = fused_fluid_rows(ri, a, sources, false, support2, rows, at, block, m);
+                filled = true;
+              }
+            }
+            if (!filled)
+              m = append_rows_in_pieces<kChunk>(rows, at, m, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at_m) {
+                const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false,
+                                                                 support2, vector_filter, pb, pe, list, distance2, 0);
+                fill_block<D, T>(ri, a, list.data(), k, false, position, velocity, density, pressure_term, sound,
+                                 kind, block, at_m);
+                return at_m + k;
+              });
+            if (at.done(rows)) break;
+            sum_block();
+          }
+          rows.count = 0;
+        };
         for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
           if (!any_fluid_cell(fluid_cells, first, last)) return;
-          append_in_pieces<kChunk>(begin[first], begin[last], m, sum_block,
-                                   [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
-            if constexpr (std::is_same_v<T, float>) {
-              if (fused_fluid) return fused_fluid_rows(ri, a, sources, false, support2, pb, pe, block, at);
-            }
-            const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false,
-                                                             support2, vector_filter, pb, pe, list, distance2, 0);
-            fill_block<D, T>(ri, a, list.data(), k, false, position, velocity, density, pressure_term, sound,
-                             kind, block, at);
-            return at + k;
-          });
+          rows.add(begin[first], begin[last]);
+          if (rows.full()) append();
         });
+        append();
         sum_block();
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;
@@ -469,35 +485,51 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
                                     scatter ? &targets : nullptr, own, max_mu_local);
           m = 0;
         };
-        // Appends the pairs of i with the candidates [b, e) to the block
-        // (summed whenever it may not hold more).
-        const auto append = [&](std::uint32_t b, std::uint32_t e, bool mirrored, bool scatter) {
-          append_in_pieces<kChunk>(b, e, m, [&] { sum_block(scatter); },
-                                   [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at) {
+        // Appends the pairs of i with the candidates of `rows` to the block
+        // (summed whenever the next piece may not fit), then empties rows.
+        CandidateRows rows;
+        const auto append = [&](bool mirrored, bool scatter) {
+          RowsCursor at = RowsCursor::start(rows);
+          while (true) {
+            bool filled = false;
             if constexpr (std::is_same_v<T, float>) {
-              if (fused) return fused_rows(ri, a, sources, mirrored, support2, pb, pe, block, at);
+              if (fused) {
+                m = fused_rows(ri, a, sources, mirrored, support2, rows, at, block, m);
+                filled = true;
+              }
             }
-            const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Any,
-                                                             mirrored, support2, vector_filter, pb, pe,
-                                                             list, distance2, 0);
-            fill_block<D, T>(ri, a, list.data(), k, mirrored, position, velocity, density,
-                             pressure_term, sound, kind, block, at);
-            return at + k;
-          });
+            if (!filled)
+              m = append_rows_in_pieces<kChunk>(rows, at, m, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at_m) {
+                const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Any,
+                                                                 mirrored, support2, vector_filter, pb, pe,
+                                                                 list, distance2, 0);
+                fill_block<D, T>(ri, a, list.data(), k, mirrored, position, velocity, density,
+                                 pressure_term, sound, kind, block, at_m);
+                return at_m + k;
+              });
+            if (at.done(rows)) break;
+            sum_block(scatter);
+          }
+          rows.count = 0;
         };
         // The rows from i's own on (those before it hold no later particle).
         for_each_candidate_cell_row_of_cell<D>(
             shape, cc,
             [&](std::int64_t first, std::int64_t last) {
-              append(std::max(begin[first], i + 1), begin[last], false, true);
+              rows.add(std::max(begin[first], i + 1), begin[last]);
+              if (rows.full()) append(false, true);
             },
             true);
+        append(false, true);
         sum_block(true);
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;
           mirror_point[1] = -ri[1];
-          for_each_candidate_row<D>(shape, begin, mirror_point,
-                                    [&](std::uint32_t b, std::uint32_t e) { append(b, e, true, false); });
+          for_each_candidate_row<D>(shape, begin, mirror_point, [&](std::uint32_t b, std::uint32_t e) {
+            rows.add(b, e);
+            if (rows.full()) append(true, false);
+          });
+          append(true, false);
           sum_block(false);
         }
         ParticleRate<D, T>& r = d.rate[i];

@@ -482,18 +482,11 @@ struct RowToBlockAvx2 {
   }
 };
 
-// filter_row_avx2 and fill_block in one pass, as row_to_block_avx512: the
-// same candidates in order and each field formed by the same operations on
-// the same doubles, rounded to float, so the same block. 8 candidates per
-// step (two registers of 4): a group of 8 without a neighbour is skipped
-// (rare, so the branch is predicted), the others are appended without a
-// branch. Groups that lie inside the arrays (all but near the end of
-// them) are read with whole loads, the others with masked ones.
-template <int D, bool Indexed, bool FluidOnly = false>
-DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& a,
-                                            const RowSources<D>& src, bool mirrored, Real support2,
-                                            std::uint32_t b, std::uint32_t e,
-                                            NeighbourBlock<D, float>& blk, std::uint32_t m) {
+// The broadcasts of a's fields and the pointers, once per particle.
+template <int D, bool Indexed, bool FluidOnly>
+DAMSPH_AVX2 inline RowToBlockAvx2<D, Indexed, FluidOnly> row_to_block_avx2_setup(
+    const Vec<D>& x, const PairSide<D>& a, const RowSources<D>& src, bool mirrored, Real support2,
+    NeighbourBlock<D, float>& blk) {
   RowToBlockAvx2<D, Indexed, FluidOnly> r;
   r.sign = _mm256_set1_pd(D == 3 && mirrored ? -1.0 : 1.0);
   r.limit = _mm256_set1_pd(support2);
@@ -521,9 +514,48 @@ DAMSPH_AVX2 std::uint32_t row_to_block_avx2(const Vec<D>& x, const PairSide<D>& 
   r.sound_b = blk.sound_b;
   r.fluid = blk.fluid;
   r.index = blk.index;
-  const std::uint32_t size = src.size;
+  return r;
+}
+
+// The candidates [b, e) appended at m, 8 at a time.
+template <int D, bool Indexed, bool FluidOnly>
+DAMSPH_AVX2 inline std::uint32_t row_groups_avx2(const RowToBlockAvx2<D, Indexed, FluidOnly>& r,
+                                                 std::uint32_t b, std::uint32_t e, std::uint32_t m) {
   for (std::uint32_t k = b; k < e; k += 8)
-    m = k + 8 <= size ? r.template group<true>(k, e - k, m) : r.template group<false>(k, e - k, m);
+    m = k + 8 <= r.size ? r.template group<true>(k, e - k, m) : r.template group<false>(k, e - k, m);
+  return m;
+}
+
+// filter_row_avx2 and fill_block in one pass, as row_to_block_avx512: the
+// same candidates in order and each field formed by the same operations on
+// the same doubles, rounded to float, so the same block. 8 candidates per
+// step (two registers of 4): a group of 8 without a neighbour is skipped,
+// the others are appended without a branch. Groups that lie inside the
+// arrays (all but near the end of them) are read with whole loads, the
+// others with masked ones. Over all the rows of a particle in one call, the
+// broadcasts and pointers set up once (per row they took 9 % of the
+// function's samples); the pieces are append_rows_in_pieces' (rates_fast.hpp),
+// written out here because a lambda in this function would not be compiled
+// for AVX2 (keep the two the same: the tests compare this path's blocks and
+// rates with the list-and-fill path's, which runs append_rows_in_pieces, to
+// the bit, on rows longer than a block too).
+template <int D, bool Indexed, bool FluidOnly = false>
+DAMSPH_AVX2 std::uint32_t rows_to_block_avx2(const Vec<D>& x, const PairSide<D>& a,
+                                             const RowSources<D>& src, bool mirrored, Real support2,
+                                             const CandidateRows& rows, RowsCursor& at,
+                                             NeighbourBlock<D, float>& blk, std::uint32_t m) {
+  constexpr std::uint32_t kChunk = NeighbourBlock<D, float>::kChunk;
+  const auto r = row_to_block_avx2_setup<D, Indexed, FluidOnly>(x, a, src, mirrored, support2, blk);
+  while (at.row < rows.count) {
+    const std::uint32_t e = rows.e[at.row];
+    while (at.k < e) {
+      const std::uint32_t len = std::min(e - at.k, kChunk - 8);
+      if (m + len + 8 > kChunk) return m;
+      m = row_groups_avx2(r, at.k, at.k + len, m);
+      at.k += len;
+    }
+    if (++at.row < rows.count) at.k = rows.b[at.row];
+  }
   return m;
 }
 #undef DAMSPH_AVX2
@@ -554,19 +586,31 @@ RowFilter<D> row_filter(RowSimd s) {
     default: return nullptr;
   }
 }
-template <int D>
-RowToBlock<D> row_to_block(RowSimd s, bool indexed) {
-  switch (s) {
-    case RowSimd::Avx512: return indexed ? &row_to_block_avx512<D, true> : &row_to_block_avx512<D, false>;
-    case RowSimd::Avx2: return indexed ? &row_to_block_avx2<D, true> : &row_to_block_avx2<D, false>;
-    default: return nullptr;
-  }
-}
 // The AVX2 version on an AVX-512 CPU too (which runs AVX2): the one tested
 // on the AVX2 machines.
 template <int D>
-RowToBlock<D> fluid_row_to_block(RowSimd s) {
-  return s == RowSimd::Scalar ? nullptr : &row_to_block_avx2<D, true, true>;
+RowsToBlock<D> fluid_rows_to_block(RowSimd s) {
+  return s == RowSimd::Scalar ? nullptr : &rows_to_block_avx2<D, true, true>;
+}
+// row_to_block_avx512 for each piece of append_rows_in_pieces (its setup
+// per piece: not measured on an AVX-512 CPU since the AVX2 version's setup
+// moved out of its rows).
+template <int D, bool Indexed>
+std::uint32_t rows_to_block_avx512(const Vec<D>& x, const PairSide<D>& a, const RowSources<D>& src,
+                                   bool mirrored, Real support2, const CandidateRows& rows,
+                                   RowsCursor& at, NeighbourBlock<D, float>& blk, std::uint32_t m) {
+  return append_rows_in_pieces<NeighbourBlock<D, float>::kChunk>(
+      rows, at, m, [&](std::uint32_t b, std::uint32_t e, std::uint32_t k) {
+        return row_to_block_avx512<D, Indexed>(x, a, src, mirrored, support2, b, e, blk, k);
+      });
+}
+template <int D>
+RowsToBlock<D> rows_to_block(RowSimd s, bool indexed) {
+  switch (s) {
+    case RowSimd::Avx512: return indexed ? &rows_to_block_avx512<D, true> : &rows_to_block_avx512<D, false>;
+    case RowSimd::Avx2: return indexed ? &rows_to_block_avx2<D, true> : &rows_to_block_avx2<D, false>;
+    default: return nullptr;
+  }
 }
 #else
 bool row_simd_supported(RowSimd s) { return s == RowSimd::Scalar; }
@@ -575,21 +619,21 @@ RowFilter<D> row_filter(RowSimd) {
   return nullptr;
 }
 template <int D>
-RowToBlock<D> row_to_block(RowSimd, bool) {
+RowsToBlock<D> fluid_rows_to_block(RowSimd) {
   return nullptr;
 }
 template <int D>
-RowToBlock<D> fluid_row_to_block(RowSimd) {
+RowsToBlock<D> rows_to_block(RowSimd, bool) {
   return nullptr;
 }
 #endif
 
 template RowFilter<2> row_filter<2>(RowSimd);
 template RowFilter<3> row_filter<3>(RowSimd);
-template RowToBlock<2> row_to_block<2>(RowSimd, bool);
-template RowToBlock<3> row_to_block<3>(RowSimd, bool);
-template RowToBlock<2> fluid_row_to_block<2>(RowSimd);
-template RowToBlock<3> fluid_row_to_block<3>(RowSimd);
+template RowsToBlock<2> fluid_rows_to_block<2>(RowSimd);
+template RowsToBlock<3> fluid_rows_to_block<3>(RowSimd);
+template RowsToBlock<2> rows_to_block<2>(RowSimd, bool);
+template RowsToBlock<3> rows_to_block<3>(RowSimd, bool);
 
 const char* row_simd_name(RowSimd s) {
   switch (s) {
