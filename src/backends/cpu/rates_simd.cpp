@@ -418,8 +418,11 @@ DAMSPH_AVX2 inline void append_kept8(float* field, std::uint32_t m, __m256i perm
   _mm256_storeu_ps(field + m, _mm256_permutevar8x32_ps(f, permutation));
 }
 
-// The pointers and broadcast values of row_to_block_avx2, as locals (the
-// intrinsics' stores may alias anything: see row_to_block_avx512).
+// The pointers and broadcast values of rows_to_block_avx2, as locals (the
+// intrinsics' stores may alias anything: see row_to_block_avx512); the
+// block by its address only, since its arrays are members (one base
+// register instead of 13 pointers: 584 instructions instead of 629, 19
+// reloads from the stack instead of 40, the same speed).
 // FluidOnly: fluid candidates only (a boundary particle's pairs).
 template <int D, bool Indexed, bool FluidOnly>
 struct RowToBlockAvx2 {
@@ -430,8 +433,7 @@ struct RowToBlockAvx2 {
   const float *pressure_term, *sound;
   const ParticleKind* kind;
   std::uint32_t size;
-  float *rab[D], *vab[D], *rho_b, *rho_diff, *rho_sum, *pressure_sum, *sound_b, *fluid;
-  std::uint32_t* index;
+  NeighbourBlock<D, float>* blk;  // its arrays are members: one base register for all
 
   // The 8 candidates from k (`left` of them in the row) appended at m.
   template <bool Whole>
@@ -446,7 +448,7 @@ struct RowToBlockAvx2 {
     if (keep == 0) return m;
     const __m256i perm =
         _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(kCompress8.lane[keep])));
-    for (int c = 0; c < D; ++c) append_kept8(rab[c], m, perm, d_lo[c], d_hi[c]);
+    for (int c = 0; c < D; ++c) append_kept8(blk->rab[c], m, perm, d_lo[c], d_hi[c]);
     {
       __m256d v_lo[D], v_hi[D];
       load_velocities4<D, Whole>(velocity + D * std::size_t(k), left, v_lo);
@@ -456,27 +458,27 @@ struct RowToBlockAvx2 {
         const bool signed_axis = D == 3 && c == 1;
         const __m256d lo = signed_axis ? _mm256_sub_pd(va[c], _mm256_mul_pd(sign, v_lo[c])) : _mm256_sub_pd(va[c], v_lo[c]);
         const __m256d hi = signed_axis ? _mm256_sub_pd(va[c], _mm256_mul_pd(sign, v_hi[c])) : _mm256_sub_pd(va[c], v_hi[c]);
-        append_kept8(vab[c], m, perm, lo, hi);
+        append_kept8(blk->vab[c], m, perm, lo, hi);
       }
     }
     {
       const __m256d lo = load4_pd<Whole>(density + k, left), hi = load4_pd<Whole>(density + k + 4, left_hi);
-      append_kept8(rho_b, m, perm, lo, hi);
-      append_kept8(rho_diff, m, perm, _mm256_sub_pd(rho_a, lo), _mm256_sub_pd(rho_a, hi));
-      append_kept8(rho_sum, m, perm, _mm256_add_pd(rho_a, lo), _mm256_add_pd(rho_a, hi));
+      append_kept8(blk->rho_b, m, perm, lo, hi);
+      append_kept8(blk->rho_diff, m, perm, _mm256_sub_pd(rho_a, lo), _mm256_sub_pd(rho_a, hi));
+      append_kept8(blk->rho_sum, m, perm, _mm256_add_pd(rho_a, lo), _mm256_add_pd(rho_a, hi));
     }
     // The derived fields are floats: widened exactly, added in double as fill_block adds them.
-    append_kept8(pressure_sum, m, perm, _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k, left)),
+    append_kept8(blk->pressure_sum, m, perm, _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k, left)),
                  _mm256_add_pd(pt_a, load4_ps_as_pd<Whole>(pressure_term + k + 4, left_hi)));
-    _mm256_storeu_ps(sound_b + m, _mm256_permutevar8x32_ps(load8_ps<Whole>(sound + k, left), perm));
+    _mm256_storeu_ps(blk->sound_b + m, _mm256_permutevar8x32_ps(load8_ps<Whole>(sound + k, left), perm));
     // The 8 kinds as 1.0f for fluid, else 0.0f.
     const __m256i is_fluid = _mm256_cvtepi8_epi32(fluid_bytes(kind, k, size, 8));
     const __m256 flags = _mm256_and_ps(_mm256_castsi256_ps(is_fluid), _mm256_set1_ps(1.0f));
-    _mm256_storeu_ps(fluid + m, _mm256_permutevar8x32_ps(flags, perm));
+    _mm256_storeu_ps(blk->fluid + m, _mm256_permutevar8x32_ps(flags, perm));
     if constexpr (Indexed) {
       const __m256i j = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)),
                                          _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + m), _mm256_permutevar8x32_epi32(j, perm));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(blk->index + m), _mm256_permutevar8x32_epi32(j, perm));
     }
     return m + static_cast<std::uint32_t>(__builtin_popcount(keep));
   }
@@ -494,8 +496,6 @@ DAMSPH_AVX2 inline RowToBlockAvx2<D, Indexed, FluidOnly> row_to_block_avx2_setup
     r.xa[c] = _mm256_set1_pd(x[c]);
     r.va[c] = _mm256_set1_pd(a.velocity[c]);
     r.coordinate[c] = src.coordinate[c];
-    r.rab[c] = blk.rab[c];
-    r.vab[c] = blk.vab[c];
   }
   r.rho_a = _mm256_set1_pd(a.density);
   r.pt_a = _mm256_set1_pd(a.pressure_term);
@@ -507,13 +507,7 @@ DAMSPH_AVX2 inline RowToBlockAvx2<D, Indexed, FluidOnly> row_to_block_avx2_setup
   r.sound = src.sound;
   r.kind = src.kind;
   r.size = src.size;
-  r.rho_b = blk.rho_b;
-  r.rho_diff = blk.rho_diff;
-  r.rho_sum = blk.rho_sum;
-  r.pressure_sum = blk.pressure_sum;
-  r.sound_b = blk.sound_b;
-  r.fluid = blk.fluid;
-  r.index = blk.index;
+  r.blk = &blk;
   return r;
 }
 
