@@ -277,22 +277,25 @@ struct NeighbourBlock {
   /// terms are computed and not summed.
   static constexpr std::uint32_t kLanes = 16;
   static std::uint32_t padded(std::uint32_t m) { return (m + kLanes - 1) / kLanes * kLanes; }
+  /// Entries per array: kLanes past kChunk, so that the padding is written
+  /// as kLanes entries from m on whatever m (a fixed count: whole vectors).
+  static constexpr std::uint32_t kRoom = kChunk + kLanes;
 
-  alignas(64) T rab[D][kChunk];
-  alignas(64) T vab[D][kChunk];
-  alignas(64) T rho_b[kChunk];
-  alignas(64) T rho_diff[kChunk];      // rho_a - rho_b
-  alignas(64) T rho_sum[kChunk];       // rho_a + rho_b
-  alignas(64) T pressure_sum[kChunk];  // P_a/rho_a^2 + P_b/rho_b^2
-  alignas(64) T sound_b[kChunk];       // c_b (c_a + c_b formed in the pair loop)
+  alignas(64) T rab[D][kRoom];
+  alignas(64) T vab[D][kRoom];
+  alignas(64) T rho_b[kRoom];
+  alignas(64) T rho_diff[kRoom];      // rho_a - rho_b
+  alignas(64) T rho_sum[kRoom];       // rho_a + rho_b
+  alignas(64) T pressure_sum[kRoom];  // P_a/rho_a^2 + P_b/rho_b^2
+  alignas(64) T sound_b[kRoom];       // c_b (c_a + c_b formed in the pair loop)
   // 1 for a fluid b, else 0, as a T: a byte would make the vectoriser take
   // 64 pairs per iteration (a vector of bytes) and run shorter lists scalar.
-  alignas(64) T fluid[kChunk];
+  alignas(64) T fluid[kRoom];
   // per pair: acceleration terms, continuity, diffusion, |mu|, and (pair-once
   // loop only) the diffusion of the pair seen from b
-  alignas(64) T term[D + 4][kChunk];
+  alignas(64) T term[D + 4][kRoom];
   // b's index (the fused rows write it only when asked; the pair-once loop)
-  alignas(64) std::uint32_t index[kChunk];
+  alignas(64) std::uint32_t index[kRoom];
   // a's density and sound speed in T, written by every fill (the pair-once
   // loop's terms of b; c_a + c_b)
   T rho_a, sound_a;
@@ -303,18 +306,23 @@ struct NeighbourBlock {
 template <int D, class T>
 inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
   if (m == 0) return;
-  for (std::uint32_t k = m; k < NeighbourBlock<D, T>::padded(m); ++k) {
-    for (int c = 0; c < D; ++c) {
-      blk.rab[c][k] = blk.rab[c][m - 1];
-      blk.vab[c][k] = blk.vab[c][m - 1];
-    }
-    blk.rho_b[k] = blk.rho_b[m - 1];
-    blk.rho_diff[k] = blk.rho_diff[m - 1];
-    blk.rho_sum[k] = blk.rho_sum[m - 1];
-    blk.pressure_sum[k] = blk.pressure_sum[m - 1];
-    blk.sound_b[k] = blk.sound_b[m - 1];
-    blk.fluid[k] = blk.fluid[m - 1];
+  // kLanes copies from m on (padded(m) - m of them are read), a fixed count:
+  // whole vector stores instead of a scalar loop per field.
+  constexpr std::uint32_t kLanes = NeighbourBlock<D, T>::kLanes;
+  const auto pad = [m](T* field) {
+    const T last = field[m - 1];
+    for (std::uint32_t l = 0; l < kLanes; ++l) field[m + l] = last;
+  };
+  for (int c = 0; c < D; ++c) {
+    pad(blk.rab[c]);
+    pad(blk.vab[c]);
   }
+  pad(blk.rho_b);
+  pad(blk.rho_diff);
+  pad(blk.rho_sum);
+  pad(blk.pressure_sum);
+  pad(blk.sound_b);
+  pad(blk.fluid);
 }
 
 /// Fills blk's pairs at ... at + m - 1 (at + m <= kChunk) with the pairs of

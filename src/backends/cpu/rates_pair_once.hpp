@@ -133,9 +133,10 @@ inline void fluid_pairs_once(const PairConstants<D, T>& c, const Kernel& kernel,
   }
   // a's sums in kSums partial sums of double (pair k into sum k mod kSums),
   // which vectorise, combined in a fixed order: the same result from every
-  // instruction-set clone. The padding pairs' terms are zeroed first.
+  // instruction-set clone. The padding pairs' terms are zeroed first (kLanes
+  // entries from m on, a fixed count, whole vectors: the arrays have room).
   for (int r = 0; r < D + 3; ++r)
-    for (std::uint32_t k = m; k < mp; ++k) blk.term[r][k] = T(0);
+    for (std::uint32_t l = 0; l < NeighbourBlock<D, T>::kLanes; ++l) blk.term[r][m + l] = T(0);
   constexpr int kSums = 8;
   static_assert(NeighbourBlock<D, T>::kLanes % kSums == 0, "blocks hold whole groups of sums");
   // The time step's c + |mu| of the pair: of a, and of b when b is fluid
