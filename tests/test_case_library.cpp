@@ -2,15 +2,24 @@
 // symmetric half of the flat case (cases/turin-flat-half.xml), built at dp
 // 0.03 m: the number of rods and of their particles, and the half's
 // particles, worked out by hand from the cases' parameters; the reduced
-// reservoir (cases/turin-flat-reduced.xml) against its design.
+// reservoir (cases/turin-flat-reduced.xml) against its design. The
+// benchmark dam break's copies (`damsph bench --copies`): the same particles
+// and pairs in every copy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+#include <vector>
 #include <cstddef>
 #include <string>
 
+#include "app/standard_cases.hpp"
 #include "case/case_reader.hpp"
 #include "case/particle_builder.hpp"
+#include "case/settings_resolver.hpp"
+#include "neighbors/pair_count.hpp"
 #include "validation_support.hpp"
 
 namespace damsph {
@@ -107,6 +116,62 @@ TEST(CaseLibrary, ReducedReservoir) {
   // a solid fill.
   EXPECT_GT(shell_particles, 2 * 2400u);
   EXPECT_LT(shell_particles, 4 * 2400u);
+}
+
+/// `damsph bench --copies NXxNY`: every copy of the tank on the lattice as
+/// the first (pitches in whole multiples of dp), so 3 x 2 copies hold six
+/// times the particles of one, copy by copy the same positions moved by the
+/// pitch (to round-off) and the same kinds, at a dp that divides the pitch
+/// and at ones that do not. Their pairs agree to within the lattice pairs at
+/// exactly r = 2h: at h = sqrt(3) dp the offsets (+-2, +-2, +-2) dp lie on
+/// the support (8 of a bulk particle's ~174 neighbours), and whether
+/// 0 < r < 2h holds for them is decided by the round-off of each copy's
+/// coordinates (they weigh nothing: the kernel vanishes at 2h). Up to 4.6 %
+/// of the pairs could flip; measured -0.45, -0.03 and +0.66 % at the three
+/// dp, so 1 % bounds it (the particles themselves are compared exactly).
+TEST(CaseLibrary, BenchmarkCopiesHoldTheSameParticlesEach) {
+  for (const double dp : {0.03, 0.0137, 0.0085}) {
+    SCOPED_TRACE(dp);
+    const auto built = [&](int nx, int ny) {
+      CaseSpec spec = read_case_text(benchmark_case_xml("verlet-cubic", nx, ny, dp), "bench.xml", dp);
+      InitialParticles p = build_particles(spec);
+      const SolverSettings settings = resolve_settings(spec, p);
+      return std::make_pair(std::move(p), settings.h);
+    };
+    const auto [one, h] = built(1, 1);
+    const auto [many, h_many] = built(3, 2);
+    ASSERT_EQ(h, h_many);
+    ASSERT_GT(one.size(), 1000u);
+    ASSERT_EQ(many.size(), 6 * one.size());
+    // Each particle of the copies moved back into the first copy, sorted,
+    // against the first copy's particles sorted: the same points and kinds.
+    const double px = std::ceil((1.6 + 0.2) / dp - 1e-9) * dp, py = std::ceil((0.67 + 0.2) / dp - 1e-9) * dp;
+    using Key = std::tuple<long long, long long, long long, int>;
+    const auto key = [&](const Point3& x, ParticleKind k, double ox, double oy) {
+      // 1e-7 m cells: round-off (1e-15 m) never straddles one, a lattice step does.
+      return Key{std::llround((x[0] - ox) * 1e7), std::llround((x[1] - oy) * 1e7), std::llround(x[2] * 1e7),
+                 static_cast<int>(k)};
+    };
+    std::vector<Key> first;
+    for (std::size_t k = 0; k < one.size(); ++k) first.push_back(key(one.position[k], one.kind[k], 0, 0));
+    std::sort(first.begin(), first.end());
+    std::vector<std::vector<Key>> copies(6);
+    for (std::size_t k = 0; k < many.size(); ++k) {
+      const int i = static_cast<int>(std::floor((many.position[k][0] + 0.1) / px));
+      const int j = static_cast<int>(std::floor((many.position[k][1] + 0.1) / py));
+      ASSERT_TRUE(i >= 0 && i < 3 && j >= 0 && j < 2) << "particle " << k << " outside the copies";
+      copies[std::size_t(3 * j + i)].push_back(key(many.position[k], many.kind[k], i * px, j * py));
+    }
+    for (auto& c : copies) {
+      std::sort(c.begin(), c.end());
+      ASSERT_EQ(c, first);
+    }
+    const PairCount pairs_one = count_pairs(one.position, one.kind, 2 * h, false);
+    const PairCount pairs_many = count_pairs(many.position, many.kind, 2 * h, false);
+    EXPECT_EQ(pairs_many.fluid, 6 * pairs_one.fluid);
+    EXPECT_NEAR(double(pairs_many.total()) / (6.0 * double(pairs_one.total())), 1.0, 0.01);
+  }
+  EXPECT_THROW(benchmark_case_xml("verlet-cubic", 0, 1), std::invalid_argument);
 }
 
 }  // namespace

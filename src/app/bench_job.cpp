@@ -92,7 +92,8 @@ int bench_job(const BenchOptions& o) {
     }
     const std::string window = o.steps > 0 ? fmt::format("{} steps", o.steps) : fmt::format("t = 0 .. {} s", o.tmax);
     if (o.case_file.empty())
-      fmt::print("damsph bench: 3D dam break with a building (tank 1.6 x 0.67 x 0.4 m), {}, scheme {}\n",
+      fmt::print("damsph bench: 3D dam break with a building (tank 1.6 x 0.67 x 0.4 m{}), {}, scheme {}\n",
+                 o.copies_x * o.copies_y > 1 ? fmt::format(", {} x {} copies 0.2 m apart", o.copies_x, o.copies_y) : "",
                  window, o.scheme);
     else
       fmt::print("damsph bench: {}, {}\n", o.case_file, window);
@@ -108,7 +109,8 @@ int bench_job(const BenchOptions& o) {
                "steps", "wall (s)", "ms/step", "ns/p-step", "particle-steps/s", "RSS (MB)", "GPU B/part.");
     for (double dp : o.dp) {
       CaseSpec spec = o.case_file.empty()
-                          ? read_case_text(benchmark_case_xml(o.scheme), "bench-dambreak3d.xml", dp)
+                          ? read_case_text(benchmark_case_xml(o.scheme, o.copies_x, o.copies_y, dp),
+                                           "bench-dambreak3d.xml", dp)
                           : read_case(o.case_file, dp);
       InitialParticles initial = build_particles(spec);
       SolverSettings settings = resolve_settings(spec, initial);

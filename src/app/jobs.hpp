@@ -39,6 +39,7 @@ struct BenchOptions {
   std::string cells = "auto";  // neighbour cells: auto, 2h or h
   std::string precision = "mixed";  // pair terms: mixed or double
   std::string cpu_loop = "default";  // the CPU force loop: default, fast, pair-once or reference
+  int copies_x = 1, copies_y = 1;  // the built-in case's tank repeated (weak scaling)
 };
 
 struct IsosurfaceOptions {

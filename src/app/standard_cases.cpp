@@ -1,11 +1,49 @@
 #include "app/standard_cases.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 namespace damsph {
 
-std::string benchmark_case_xml(const std::string& scheme) {
+namespace {
+
+/// The pitch of the copies along one axis: the tank's length and a gap of
+/// 0.2 m (beyond any support: 2h = 0.045 m at dp 0.013), rounded up to whole
+/// multiples of dp so that every copy lies on the lattice as the first does.
+double copy_pitch(double length, double dp) {
+  const double pitch = length + 0.2;
+  return dp > 0 ? std::ceil(pitch / dp - 1e-9) * dp : pitch;
+}
+
+/// The four boxes of one tank (water, walls, the building's hole and
+/// walls) moved by (ox, oy).
+std::string tank_commands(double ox, double oy) {
+  const auto p = [&](double x, double y, double z) {
+    return fmt::format(R"(<point x="{:.9g}" y="{:.9g}" z="{:.9g}" />)", x + ox, y + oy, z);
+  };
+  return fmt::format(R"(          <setmkfluid mk="0" />
+          <drawbox><boxfill>solid</boxfill>{}<size x="0.4" y="0.67" z="0.3" /></drawbox>
+          <setmkbound mk="0" />
+          <drawbox><boxfill>bottom | left | right | front | back</boxfill>{}<size x="1.6" y="0.67" z="0.4" /></drawbox>
+          <setmkvoid />
+          <drawbox><boxfill>solid</boxfill>{}<size x="0.12" y="0.12" z="0.45" /></drawbox>
+          <setmkbound mk="1" />
+          <drawbox><boxfill>top | left | right | front | back</boxfill>{}<size x="0.12" y="0.12" z="0.45" /></drawbox>
+)",
+                     p(0, 0, 0), p(0, 0, 0), p(0.9, 0.24, 0), p(0.9, 0.24, 0));
+}
+
+}  // namespace
+
+std::string benchmark_case_xml(const std::string& scheme, int copies_x, int copies_y, double dp) {
+  if (copies_x < 1 || copies_y < 1) throw std::invalid_argument("benchmark_case_xml: copies must be at least 1 x 1");
   const bool verlet = scheme == "verlet-cubic";
+  const double px = copy_pitch(1.6, dp), py = copy_pitch(0.67, dp);
+  std::string tanks;
+  for (int j = 0; j < copies_y; ++j)
+    for (int i = 0; i < copies_x; ++i) tanks += tank_commands(i * px, j * py);
   return fmt::format(R"(<?xml version="1.0" encoding="UTF-8" ?>
 <case>
   <casedef>
@@ -24,20 +62,12 @@ std::string benchmark_case_xml(const std::string& scheme) {
     <geometry>
       <definition dp="0.0085">
         <pointmin x="-0.05" y="-0.05" z="-0.05" />
-        <pointmax x="2" y="1" z="1" />
+        <pointmax x="{:.9g}" y="{:.9g}" z="1" />
       </definition>
       <commands>
         <mainlist>
           <setdrawmode mode="full" />
-          <setmkfluid mk="0" />
-          <drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" /><size x="0.4" y="0.67" z="0.3" /></drawbox>
-          <setmkbound mk="0" />
-          <drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0" /><size x="1.6" y="0.67" z="0.4" /></drawbox>
-          <setmkvoid />
-          <drawbox><boxfill>solid</boxfill><point x="0.9" y="0.24" z="0" /><size x="0.12" y="0.12" z="0.45" /></drawbox>
-          <setmkbound mk="1" />
-          <drawbox><boxfill>top | left | right | front | back</boxfill><point x="0.9" y="0.24" z="0" /><size x="0.12" y="0.12" z="0.45" /></drawbox>
-        </mainlist>
+{}        </mainlist>
       </commands>
     </geometry>
   </casedef>
@@ -65,7 +95,7 @@ std::string benchmark_case_xml(const std::string& scheme) {
   </execution>
 </case>
 )",
-                     verlet ? 1 : 2, verlet ? 1 : 2);
+                     2 + (copies_x - 1) * px, 1 + (copies_y - 1) * py, tanks, verlet ? 1 : 2, verlet ? 1 : 2);
 }
 
 }  // namespace damsph

@@ -1,6 +1,7 @@
 // damsph: one program with subcommands, like git.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
 
 #include "app/front_jobs.hpp"
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--backend", bench.backend, "Backend: cpu (default) or cuda")
       ->check(CLI::IsMember({"cpu", "cuda"}));
-  bench_cmd->add_option("--case", bench.case_file, "Benchmark this case XML instead of the built-in dam break "
+  auto* bench_case = bench_cmd->add_option("--case", bench.case_file, "Benchmark this case XML instead of the built-in dam break "
                         "(--dp overrides its dp; default: the case's own)")->check(CLI::ExistingFile);
   bench_cmd->add_option("--steps", bench.steps, "Time this many steps (after one warm-up step) instead of --tmax")
       ->check(CLI::PositiveNumber);
@@ -63,6 +64,20 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--cpu-loop", bench.cpu_loop, "CPU force loop: default, fast (gather), pair-once or "
                         "reference (to compare loops in one build)")
       ->check(CLI::IsMember({"default", "fast", "pair-once", "reference"}));
+  std::string bench_copies;
+  auto* bench_copies_opt =
+      bench_cmd->add_option("--copies", bench_copies, "NXxNY: the built-in dam break's tank repeated NX times in x "
+                            "and NY in y, 0.2 m apart (the same work per particle at any size: weak scaling)")
+          ->check(CLI::Validator(
+              [](std::string& v) -> std::string {
+                int nx = 0, ny = 0;
+                char x = 0, rest = 0;
+                if (std::sscanf(v.c_str(), "%d%c%d%c", &nx, &x, &ny, &rest) != 3 || x != 'x' || nx < 1 || ny < 1)
+                  return "expected NXxNY with whole numbers of at least 1, e.g. 6x6; got '" + v + "'";
+                return "";
+              },
+              "NXxNY"))
+          ->excludes(bench_case);
 
   damsph::IsosurfaceOptions iso;
   auto* iso_cmd = app.add_subcommand("isosurface", "Free-surface meshes of a run's snapshots for ParaView (.vtp + .pvd)");
@@ -163,6 +178,10 @@ int main(int argc, char** argv) {
   if (*info_cmd) return damsph::info_job(info_dir);
   if (*bench_cmd) {
     if (!bench.case_file.empty() && bench_dp->count() == 0) bench.dp = {0.0};  // the case's own dp
+    if (bench_copies_opt->count() > 0) {
+      char x = 0;
+      std::sscanf(bench_copies.c_str(), "%d%c%d", &bench.copies_x, &x, &bench.copies_y);
+    }
     return damsph::bench_job(bench);
   }
   if (const int code = damsph::cli::run_map_commands(maps); code >= 0) return code;
