@@ -302,7 +302,8 @@ struct NeighbourBlock {
 };
 
 /// Fills blk's pairs m ... padded(m) - 1 with copies of pair m - 1, whose
-/// terms are computed and not summed (valid values: no division by zero).
+/// terms are computed and not summed (valid values: no division by zero);
+/// it writes up to m + kLanes - 1 (the arrays' room past kChunk).
 template <int D, class T>
 inline void pad_block(NeighbourBlock<D, T>& blk, std::uint32_t m) {
   if (m == 0) return;
