@@ -159,11 +159,14 @@ TEST(FastLoop, VectorRowFilterEqualsScalar2D) { expect_same_row_lists<2>(); }
 TEST(FastLoop, VectorRowFilterEqualsScalar3D) { expect_same_row_lists<3>(); }
 
 /// Random candidates for the filter-and-fill tests: n particles in a box of
-/// 0.1 m (a support of 0.035 m keeps about a tenth of them), random fields,
-/// a third of them boundary particles. The arrays have exactly n entries:
-/// the vector fills must read nothing past them.
+/// 0.1 m (a support of 0.035 m keeps about a sixth of them in 3D), random
+/// fields, three in ten of them boundary particles. The arrays have exactly
+/// n entries: the vector fills must read nothing past them. (src points
+/// into the arrays: not copyable.)
 template <int D>
 struct RandomCandidates {
+  RandomCandidates(const RandomCandidates&) = delete;
+  RandomCandidates& operator=(const RandomCandidates&) = delete;
   explicit RandomCandidates(std::uint32_t count, unsigned seed) : n(count) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<Real> u(-1, 1);
@@ -345,7 +348,7 @@ void expect_same_blocks_over_rows() {
   using Block = fast_rates_detail::NeighbourBlock<D, float>;
   const std::uint32_t n = 2000;
   RandomCandidates<D> cand(n, 29);
-  cand.support2 = 0.06 * 0.06;  // about half the candidates kept: several blocks per call
+  cand.support2 = 0.06 * 0.06;  // most candidates kept: several blocks per call
   const auto variants = rows_to_block_variants<D>();
   std::mt19937 rng(5);
   std::size_t flushes = 0;
