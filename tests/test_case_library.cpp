@@ -130,7 +130,7 @@ TEST(CaseLibrary, ReducedReservoir) {
 /// of the pairs could flip; measured -0.45, -0.03 and +0.66 % at the three
 /// dp, so 1 % bounds it (the particles themselves are compared exactly).
 TEST(CaseLibrary, BenchmarkCopiesHoldTheSameParticlesEach) {
-  for (const double dp : {0.03, 0.0137, 0.0085}) {
+  for (const double dp : {0.03, 0.0137, 0.0085}) {  // 0.03: a gap of 8 dp (0.24 m)
     SCOPED_TRACE(dp);
     const auto built = [&](int nx, int ny) {
       CaseSpec spec = read_case_text(benchmark_case_xml("verlet-cubic", nx, ny, dp), "bench.xml", dp);
@@ -145,7 +145,8 @@ TEST(CaseLibrary, BenchmarkCopiesHoldTheSameParticlesEach) {
     ASSERT_EQ(many.size(), 6 * one.size());
     // Each particle of the copies moved back into the first copy, sorted,
     // against the first copy's particles sorted: the same points and kinds.
-    const double px = std::ceil((1.6 + 0.2) / dp - 1e-9) * dp, py = std::ceil((0.67 + 0.2) / dp - 1e-9) * dp;
+    const double gap = std::max(0.2, 8 * dp);  // benchmark_case_xml's
+    const double px = std::ceil((1.6 + gap) / dp - 1e-9) * dp, py = std::ceil((0.67 + gap) / dp - 1e-9) * dp;
     using Key = std::tuple<long long, long long, long long, int>;
     const auto key = [&](const Point3& x, ParticleKind k, double ox, double oy) {
       // 1e-7 m cells: round-off (1e-15 m) never straddles one, a lattice step does.

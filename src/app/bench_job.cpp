@@ -93,7 +93,7 @@ int bench_job(const BenchOptions& o) {
     const std::string window = o.steps > 0 ? fmt::format("{} steps", o.steps) : fmt::format("t = 0 .. {} s", o.tmax);
     if (o.case_file.empty())
       fmt::print("damsph bench: 3D dam break with a building (tank 1.6 x 0.67 x 0.4 m{}), {}, scheme {}\n",
-                 o.copies_x * o.copies_y > 1 ? fmt::format(", {} x {} copies 0.2 m apart", o.copies_x, o.copies_y) : "",
+                 o.copies_x * o.copies_y > 1 ? fmt::format(", {} x {} copies", o.copies_x, o.copies_y) : "",
                  window, o.scheme);
     else
       fmt::print("damsph bench: {}, {}\n", o.case_file, window);

@@ -1,5 +1,6 @@
 #include "app/standard_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,10 +11,11 @@ namespace damsph {
 namespace {
 
 /// The pitch of the copies along one axis: the tank's length and a gap of
-/// 0.2 m (beyond any support: 2h = 0.045 m at dp 0.013), rounded up to whole
-/// multiples of dp so that every copy lies on the lattice as the first does.
+/// 0.2 m or 8 dp, whichever is more (beyond the support 2h = 3.5 dp, so no
+/// pair joins two copies), rounded up to whole multiples of dp so that
+/// every copy lies on the lattice as the first does.
 double copy_pitch(double length, double dp) {
-  const double pitch = length + 0.2;
+  const double pitch = length + std::max(0.2, 8 * dp);
   return dp > 0 ? std::ceil(pitch / dp - 1e-9) * dp : pitch;
 }
 

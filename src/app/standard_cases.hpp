@@ -13,8 +13,9 @@ namespace damsph {
 /// (0.9, 0.24), lattice anchored at (-0.05, -0.05, -0.05).
 /// scheme: "verlet-cubic" (Verlet, cubic spline, Fourtakas 0.1) or
 /// "symplectic-wendland".
-/// copies_x x copies_y: that many tanks side by side in x and y, 0.2 m
-/// apart (pitches rounded up to whole multiples of dp when dp > 0, so that
+/// copies_x x copies_y: that many tanks side by side in x and y, 0.2 m or
+/// 8 dp apart, whichever is more (pitches rounded up to whole multiples of
+/// dp when dp > 0, so that
 /// every copy holds the same particles): the same work per particle at any
 /// size, for weak scaling (`damsph bench --copies`).
 std::string benchmark_case_xml(const std::string& scheme, int copies_x = 1, int copies_y = 1,

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   std::string bench_copies;
   auto* bench_copies_opt =
       bench_cmd->add_option("--copies", bench_copies, "NXxNY: the built-in dam break's tank repeated NX times in x "
-                            "and NY in y, 0.2 m apart (the same work per particle at any size: weak scaling)")
+                            "and NY in y, 0.2 m or 8 dp apart (the same work per particle at any size: weak scaling)")
           ->check(CLI::Validator(
               [](std::string& v) -> std::string {
                 int nx = 0, ny = 0;
