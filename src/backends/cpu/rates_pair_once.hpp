@@ -53,6 +53,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "backends/cpu/rates_fast.hpp"
@@ -353,6 +354,13 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const RowSources<D> sources = row_sources(p, d, scratch);
   const PairOnceTargets<D, T> targets{d.rate.data(), near_boundary,
                                       params.diffusion != DensityDiffusion::FourtakasFull};
+  // A cell's rows are kept whole (CandidateRows): (2 reach + 1)^(D - 1) of them.
+  {
+    std::uint32_t rows_per_cell = 1;
+    for (int a = 1; a < D; ++a) rows_per_cell *= static_cast<std::uint32_t>(2 * shape.reach + 1);
+    if (rows_per_cell > CandidateRows::kMax)
+      throw std::invalid_argument("compute_rates_pair_once: cells of 2h / reach with reach 1 or 2 only");
+  }
   const auto tiles = pair_once_tiles<D>(shape);
   const int side = 2 * shape.reach;
 
@@ -363,6 +371,10 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
     static thread_local std::vector<std::uint32_t> list;
     static thread_local NeighbourBlock<D, T> block;
     static thread_local std::vector<Real> distance2;
+    // The candidate rows of the last cell visited, which its particles
+    // share: A's (those with fluid), B's (from the cell's own row on).
+    CandidateRows a_rows, b_rows;
+    std::int64_t a_rows_cell = -1, b_rows_cell = -1;
 
     // The accumulators start at zero.
 #pragma omp for schedule(static)
@@ -450,11 +462,15 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           }
           rows.count = 0;
         };
-        for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
-          if (!any_fluid_cell(fluid_cells, first, last)) return;
-          rows.add(begin[first], begin[last]);
-          if (rows.full()) append();
-        });
+        const std::int64_t ci = shape.linear(cc);
+        if (ci != a_rows_cell) {
+          a_rows.count = 0;
+          for_each_candidate_cell_row_of_cell<D>(shape, cc, [&](std::int64_t first, std::int64_t last) {
+            if (any_fluid_cell(fluid_cells, first, last)) a_rows.add(begin[first], begin[last]);
+          });
+          a_rows_cell = ci;
+        }
+        rows = a_rows;
         append();
         sum_block();
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
@@ -513,14 +529,19 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           }
           rows.count = 0;
         };
-        // The rows from i's own on (those before it hold no later particle).
-        for_each_candidate_cell_row_of_cell<D>(
-            shape, cc,
-            [&](std::int64_t first, std::int64_t last) {
-              rows.add(std::max(begin[first], i + 1), begin[last]);
-              if (rows.full()) append(false, true);
-            },
-            true);
+        // The rows from i's own on (those before it hold no later
+        // particle), the same for every particle of the cell but the first,
+        // i's own, which starts after i (an empty row appends nothing).
+        const std::int64_t ci = shape.linear(cc);
+        if (ci != b_rows_cell) {
+          b_rows.count = 0;
+          for_each_candidate_cell_row_of_cell<D>(
+              shape, cc, [&](std::int64_t first, std::int64_t last) { b_rows.add(begin[first], begin[last]); },
+              true);
+          b_rows_cell = ci;
+        }
+        rows = b_rows;
+        rows.b[0] = i + 1;  // the first row is i's own: it holds i, so it was not left out
         append(false, true);
         sum_block(true);
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
