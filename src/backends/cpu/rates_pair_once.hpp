@@ -54,6 +54,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "backends/cpu/rates_fast.hpp"
@@ -359,7 +360,9 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
     std::uint32_t rows_per_cell = 1;
     for (int a = 1; a < D; ++a) rows_per_cell *= static_cast<std::uint32_t>(2 * shape.reach + 1);
     if (rows_per_cell > CandidateRows::kMax)
-      throw std::invalid_argument("compute_rates_pair_once: cells of 2h / reach with reach 1 or 2 only");
+      throw std::invalid_argument("compute_rates_pair_once: cells of 2h / " + std::to_string(shape.reach) +
+                                  " have " + std::to_string(rows_per_cell) + " candidate rows, more than the " +
+                                  std::to_string(CandidateRows::kMax) + " it keeps (the solver's cells are of 2h or h)");
   }
   const auto tiles = pair_once_tiles<D>(shape);
   const int side = 2 * shape.reach;
