@@ -330,10 +330,11 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const RowSimd simd = row_simd();
   const RowFilter<D> vector_filter = row_filter<D>(simd);
-  const RowsToBlock<D> fused_rows = rows_to_block<D>(simd, true);
-  const bool fused = std::is_same_v<T, float> && fused_rows != nullptr && fused_rows_enabled();
-  const RowsToBlock<D> fused_fluid_rows = fluid_rows_to_block<D>(simd);
-  const bool fused_fluid = std::is_same_v<T, float> && fused_fluid_rows != nullptr && fused_rows_enabled();
+  // The fused filter-and-fills of the fluid and the boundary pass (null:
+  // the list and fill_block run).
+  const bool fused = std::is_same_v<T, float> && fused_rows_enabled();
+  const RowsToBlock<D> fill_any = fused ? rows_to_block<D>(simd, true) : nullptr;
+  const RowsToBlock<D> fill_fluid = fused ? fluid_rows_to_block<D>(simd) : nullptr;
   DerivedFields<D, T>& d = p.template derived<T>();
   prepare_fast_rates(p, grid, params.eos, scratch, d);
   scratch.near_boundary.assign(static_cast<std::size_t>(n), 0);
@@ -386,6 +387,35 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
     }
 
     constexpr std::uint32_t kChunk = NeighbourBlock<D, T>::kChunk;
+    // Appends the pairs of the particle at ri (fields a) with the candidates
+    // of `rows` of the kinds selected to the block, from m on: by the fused
+    // filter-and-fill `fill` where there is one, else by list and fill_block
+    // (the same block); flush() sums and empties the block whenever the next
+    // piece may not fit. Then empties rows.
+    const auto append_rows = [&](const Vec<D>& ri, const PairSide<D>& a, RowsToBlock<D> fill, KindSelect kinds,
+                                 bool mirrored, CandidateRows& rows, std::uint32_t& m, const auto& flush) {
+      RowsCursor at = RowsCursor::start(rows);
+      while (true) {
+        bool filled = false;
+        if constexpr (std::is_same_v<T, float>) {
+          if (fill != nullptr) {
+            m = fill(ri, a, sources, mirrored, support2, rows, at, block, m);
+            filled = true;
+          }
+        }
+        if (!filled)
+          m = append_rows_in_pieces<kChunk>(rows, at, m, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at_m) {
+            const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, kinds, mirrored, support2,
+                                                             vector_filter, pb, pe, list, distance2, 0);
+            fill_block<D, T>(ri, a, list.data(), k, mirrored, position, velocity, density, pressure_term, sound,
+                             kind, block, at_m);
+            return at_m + k;
+          });
+        if (at.done(rows)) break;
+        flush();
+      }
+      rows.count = 0;
+    };
     // Calls visit(i, cell) for each particle of each tile of one colour,
     // the tiles shared among the threads, a tile's cells in sorted order.
     const auto for_each_in_colour = [&](const std::vector<std::array<int, D>>& colour,
@@ -442,29 +472,6 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
         // by list and fill_block (the same block); summed whenever the
         // block may not hold the next piece, and at the end.
         CandidateRows rows;
-        const auto append = [&] {
-          RowsCursor at = RowsCursor::start(rows);
-          while (true) {
-            bool filled = false;
-            if constexpr (std::is_same_v<T, float>) {
-              if (fused_fluid) {
-                m = fused_fluid_rows(ri, a, sources, false, support2, rows, at, block, m);
-                filled = true;
-              }
-            }
-            if (!filled)
-              m = append_rows_in_pieces<kChunk>(rows, at, m, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at_m) {
-                const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Fluid, false,
-                                                                 support2, vector_filter, pb, pe, list, distance2, 0);
-                fill_block<D, T>(ri, a, list.data(), k, false, position, velocity, density, pressure_term, sound,
-                                 kind, block, at_m);
-                return at_m + k;
-              });
-            if (at.done(rows)) break;
-            sum_block();
-          }
-          rows.count = 0;
-        };
         const std::int64_t ci = shape.linear(cc);
         if (ci != a_rows_cell) {
           a_rows.count = 0;
@@ -474,7 +481,7 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
           a_rows_cell = ci;
         }
         rows = a_rows;
-        append();
+        append_rows(ri, a, fill_fluid, KindSelect::Fluid, false, rows, m, sum_block);
         sum_block();
         if (D == 3 && params.mirror_y0 && ri[1] < 2 * params.h) {
           Vec<D> mirror_point = ri;
@@ -505,32 +512,9 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
                                     scatter ? &targets : nullptr, own, max_mu_local);
           m = 0;
         };
-        // Appends the pairs of i with the candidates of `rows` to the block
-        // (summed whenever the next piece may not fit), then empties rows.
         CandidateRows rows;
         const auto append = [&](bool mirrored, bool scatter) {
-          RowsCursor at = RowsCursor::start(rows);
-          while (true) {
-            bool filled = false;
-            if constexpr (std::is_same_v<T, float>) {
-              if (fused) {
-                m = fused_rows(ri, a, sources, mirrored, support2, rows, at, block, m);
-                filled = true;
-              }
-            }
-            if (!filled)
-              m = append_rows_in_pieces<kChunk>(rows, at, m, [&](std::uint32_t pb, std::uint32_t pe, std::uint32_t at_m) {
-                const std::uint32_t k = append_row_neighbours<D>(ri, coordinate, kind, size, KindSelect::Any,
-                                                                 mirrored, support2, vector_filter, pb, pe,
-                                                                 list, distance2, 0);
-                fill_block<D, T>(ri, a, list.data(), k, mirrored, position, velocity, density,
-                                 pressure_term, sound, kind, block, at_m);
-                return at_m + k;
-              });
-            if (at.done(rows)) break;
-            sum_block(scatter);
-          }
-          rows.count = 0;
+          append_rows(ri, a, fill_any, KindSelect::Any, mirrored, rows, m, [&] { sum_block(scatter); });
         };
         // The rows from i's own on (those before it hold no later
         // particle), the same for every particle of the cell but the first,
