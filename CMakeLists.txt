@@ -149,8 +149,22 @@ if(DAMSPH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB DAMSPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  # SIMDe (libsimde-dev): the AVX-512 row filters emulated, so that the
+  # tests check them on CPUs without AVX-512 too (tests/avx512_emulated.cpp,
+  # compiled for baseline x86-64 whatever the build's -march).
+  find_path(DAMSPH_SIMDE_INCLUDE_DIR simde/x86/avx512.h)
+  if(NOT DAMSPH_SIMDE_INCLUDE_DIR OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    list(REMOVE_ITEM DAMSPH_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/avx512_emulated.cpp)
+    message(STATUS "SIMDe not found (Debian: libsimde-dev): the AVX-512 row filters are tested only on CPUs that have AVX-512")
+  endif()
   add_executable(damsph_tests ${DAMSPH_TEST_SOURCES})
   target_link_libraries(damsph_tests PRIVATE damsph_core GTest::gtest)
+  if(DAMSPH_SIMDE_INCLUDE_DIR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_include_directories(damsph_tests PRIVATE ${DAMSPH_SIMDE_INCLUDE_DIR})
+    target_compile_definitions(damsph_tests PRIVATE DAMSPH_TEST_EMULATED_AVX512=1)
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/avx512_emulated.cpp PROPERTIES
+      COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
+  endif()
   target_compile_definitions(damsph_tests PRIVATE
     DAMSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DAMSPH_BINARY="$<TARGET_FILE:damsph>")
   add_dependencies(damsph_tests damsph)

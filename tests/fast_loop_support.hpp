@@ -61,6 +61,19 @@ inline std::vector<fast_rates_detail::RowSimd> supported_row_simd() {
   return out;
 }
 
+#if defined(DAMSPH_TEST_EMULATED_AVX512)
+/// The AVX-512 row filter and filter-and-fill (rates_avx512.inl) with the
+/// intrinsics emulated in portable code (tests/avx512_emulated.cpp, SIMDe):
+/// what an AVX-512 CPU runs, checkable here.
+template <int D>
+fast_rates_detail::RowFilter<D> emulated_avx512_row_filter();
+template <int D>
+fast_rates_detail::RowsToBlock<D> emulated_avx512_rows_to_block(bool indexed);
+inline constexpr bool kEmulatedAvx512 = true;
+#else
+inline constexpr bool kEmulatedAvx512 = false;
+#endif
+
 /// Calls f() with each row filter this CPU can run and with the fused rows
 /// on and off, each named in the failures' trace.
 template <class F>

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/standard_cases.hpp"
@@ -104,12 +105,14 @@ TEST(FastLoop, EqualsReference3DWendlandFourtakasFullMirror) { expect_same_rates
 /// the mirror. On a CPU with neither the scalar filter is the only one: skipped.
 template <int D>
 void expect_same_row_lists() {
-  bool any = false;
-  for (const fast_rates_detail::RowSimd simd : supported_row_simd()) {
-  const fast_rates_detail::RowFilter<D> vector_filter = fast_rates_detail::row_filter<D>(simd);
-  if (!vector_filter) continue;
-  any = true;
-  SCOPED_TRACE(fast_rates_detail::row_simd_name(simd));
+  std::vector<std::pair<std::string, fast_rates_detail::RowFilter<D>>> filters;
+  for (const fast_rates_detail::RowSimd simd : supported_row_simd())
+    if (const auto f = fast_rates_detail::row_filter<D>(simd)) filters.emplace_back(fast_rates_detail::row_simd_name(simd), f);
+#if defined(DAMSPH_TEST_EMULATED_AVX512)
+  filters.emplace_back("AVX-512 emulated (SIMDe)", testing_support::emulated_avx512_row_filter<D>());
+#endif
+  for (const auto& [filter_name, vector_filter] : filters) {
+  SCOPED_TRACE(filter_name);
   std::mt19937 rng(11);
   std::uniform_real_distribution<Real> u(-1, 1);
   const std::size_t n = 300;
@@ -152,7 +155,7 @@ void expect_same_row_lists() {
         }
   EXPECT_GT(kept, 1000u);  // not vacuous: rows do hold neighbours
   }
-  if (!any) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: the scalar row filter runs";
+  if (filters.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU, nor SIMDe: the scalar row filter runs";
 }
 
 TEST(FastLoop, VectorRowFilterEqualsScalar2D) { expect_same_row_lists<2>(); }
@@ -253,6 +256,11 @@ std::vector<RowsToBlockVariant<D>> rows_to_block_variants() {
     v.push_back({row_simd_name(simd), rows_to_block<D>(simd, true), KindSelect::Any, true});
     v.push_back({row_simd_name(simd), fluid_rows_to_block<D>(simd), KindSelect::Fluid, true});
   }
+#if defined(DAMSPH_TEST_EMULATED_AVX512)
+  // (An AVX-512 CPU runs the AVX2 fluid-only fill: no AVX-512 one to emulate.)
+  v.push_back({"AVX-512 emulated (SIMDe)", testing_support::emulated_avx512_rows_to_block<D>(false), KindSelect::Any, false});
+  v.push_back({"AVX-512 emulated (SIMDe)", testing_support::emulated_avx512_rows_to_block<D>(true), KindSelect::Any, true});
+#endif
   return v;
 }
 
