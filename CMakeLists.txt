@@ -160,7 +160,7 @@ if(DAMSPH_BUILD_TESTS)
   add_executable(damsph_tests ${DAMSPH_TEST_SOURCES})
   target_link_libraries(damsph_tests PRIVATE damsph_core GTest::gtest)
   if(DAMSPH_SIMDE_INCLUDE_DIR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    target_include_directories(damsph_tests PRIVATE ${DAMSPH_SIMDE_INCLUDE_DIR})
+    target_include_directories(damsph_tests SYSTEM PRIVATE ${DAMSPH_SIMDE_INCLUDE_DIR})
     target_compile_definitions(damsph_tests PRIVATE DAMSPH_TEST_EMULATED_AVX512=1)
     set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/avx512_emulated.cpp PROPERTIES
       COMPILE_OPTIONS "-march=x86-64;-mtune=generic")
