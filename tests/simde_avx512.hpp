@@ -25,21 +25,25 @@ typedef simde__mmask8 __mmask8;
 
 namespace damsph_simde_extra {
 
-inline simde__m512d mm512_maskz_loadu_pd(simde__mmask8 k, const void* p) {
-  simde__m512d_private r;
+// The 8 lanes of type T from p where k has a bit, 0 elsewhere (the others
+// are not read), as a vector of type V.
+template <class V, class T>
+inline V masked_lanes(simde__mmask8 k, const void* p) {
+  T lanes[8];
   for (int i = 0; i < 8; ++i) {
-    r.f64[i] = 0.0;
-    if ((k >> i) & 1) std::memcpy(&r.f64[i], static_cast<const char*>(p) + 8 * i, 8);
+    lanes[i] = T(0);
+    if ((k >> i) & 1) std::memcpy(&lanes[i], static_cast<const char*>(p) + sizeof(T) * i, sizeof(T));
   }
-  return simde__m512d_from_private(r);
+  V v;
+  static_assert(sizeof v == sizeof lanes, "8 lanes of T");
+  std::memcpy(&v, lanes, sizeof v);
+  return v;
+}
+inline simde__m512d mm512_maskz_loadu_pd(simde__mmask8 k, const void* p) {
+  return masked_lanes<simde__m512d, double>(k, p);
 }
 inline simde__m256 mm256_maskz_loadu_ps(simde__mmask8 k, const void* p) {
-  simde__m256_private r;
-  for (int i = 0; i < 8; ++i) {
-    r.f32[i] = 0.0f;
-    if ((k >> i) & 1) std::memcpy(&r.f32[i], static_cast<const char*>(p) + 4 * i, 4);
-  }
-  return simde__m256_from_private(r);
+  return masked_lanes<simde__m256, float>(k, p);
 }
 inline simde__m256 mm512_maskz_cvtpd_ps(simde__mmask8 k, simde__m512d v) {
   const simde__m512d_private a = simde__m512d_to_private(v);
