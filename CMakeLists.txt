@@ -153,13 +153,16 @@ if(DAMSPH_BUILD_TESTS)
   # tests check them on CPUs without AVX-512 too (tests/avx512_emulated.cpp,
   # compiled for baseline x86-64 whatever the build's -march).
   find_path(DAMSPH_SIMDE_INCLUDE_DIR simde/x86/avx512.h)
-  if(NOT DAMSPH_SIMDE_INCLUDE_DIR OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(DAMSPH_EMULATED_AVX512 OFF)
+  if(DAMSPH_SIMDE_INCLUDE_DIR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    set(DAMSPH_EMULATED_AVX512 ON)
+  else()
     list(REMOVE_ITEM DAMSPH_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/avx512_emulated.cpp)
     message(STATUS "SIMDe not found (Debian: libsimde-dev): the AVX-512 row filters are tested only on CPUs that have AVX-512")
   endif()
   add_executable(damsph_tests ${DAMSPH_TEST_SOURCES})
   target_link_libraries(damsph_tests PRIVATE damsph_core GTest::gtest)
-  if(DAMSPH_SIMDE_INCLUDE_DIR AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(DAMSPH_EMULATED_AVX512)
     target_include_directories(damsph_tests SYSTEM PRIVATE ${DAMSPH_SIMDE_INCLUDE_DIR})
     target_compile_definitions(damsph_tests PRIVATE DAMSPH_TEST_EMULATED_AVX512=1)
     set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/avx512_emulated.cpp PROPERTIES

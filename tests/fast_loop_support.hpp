@@ -69,9 +69,6 @@ template <int D>
 fast_rates_detail::RowFilter<D> emulated_avx512_row_filter();
 template <int D>
 fast_rates_detail::RowsToBlock<D> emulated_avx512_rows_to_block(bool indexed);
-inline constexpr bool kEmulatedAvx512 = true;
-#else
-inline constexpr bool kEmulatedAvx512 = false;
 #endif
 
 /// Calls f() with each row filter this CPU can run and with the fused rows

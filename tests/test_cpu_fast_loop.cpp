@@ -341,7 +341,7 @@ void expect_same_row_blocks() {
           kept += me - m0;
         }
   }
-  if (variants.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: filter, list and fill_block run";
+  if (variants.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU, nor SIMDe: filter, list and fill_block run";
   EXPECT_GT(kept, 1000u);  // not vacuous: rows do hold neighbours
 }
 
@@ -399,7 +399,7 @@ void expect_same_blocks_over_rows() {
       }
     }
   }
-  if (variants.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU: filter, list and fill_block run";
+  if (variants.empty()) GTEST_SKIP() << "neither AVX2 nor AVX-512 on this CPU, nor SIMDe: filter, list and fill_block run";
   EXPECT_GT(flushes, 20u);  // not vacuous: the calls do stop for full blocks
 }
 
