@@ -3,11 +3,22 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "app/front_jobs.hpp"
 #include "app/jobs.hpp"
 #include "cli/map_commands.hpp"
 #include "damsph_version.hpp"
+
+namespace {
+
+/// "NXxNY" (bench --copies) as whole numbers of at least 1; false if v is not that.
+bool parse_copies(const std::string& v, int& nx, int& ny) {
+  char x = 0, rest = 0;
+  return std::sscanf(v.c_str(), "%d%c%d%c", &nx, &x, &ny, &rest) == 3 && x == 'x' && nx >= 1 && ny >= 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"damsph: SPH dam-break floods, from an XML case to hazard maps"};
@@ -71,8 +82,7 @@ int main(int argc, char** argv) {
           ->check(CLI::Validator(
               [](std::string& v) -> std::string {
                 int nx = 0, ny = 0;
-                char x = 0, rest = 0;
-                if (std::sscanf(v.c_str(), "%d%c%d%c", &nx, &x, &ny, &rest) != 3 || x != 'x' || nx < 1 || ny < 1)
+                if (!parse_copies(v, nx, ny))
                   return "expected NXxNY with whole numbers of at least 1, e.g. 6x6; got '" + v + "'";
                 return "";
               },
@@ -178,10 +188,7 @@ int main(int argc, char** argv) {
   if (*info_cmd) return damsph::info_job(info_dir);
   if (*bench_cmd) {
     if (!bench.case_file.empty() && bench_dp->count() == 0) bench.dp = {0.0};  // the case's own dp
-    if (bench_copies_opt->count() > 0) {
-      char x = 0;
-      std::sscanf(bench_copies.c_str(), "%d%c%d", &bench.copies_x, &x, &bench.copies_y);
-    }
+    if (bench_copies_opt->count() > 0) parse_copies(bench_copies, bench.copies_x, bench.copies_y);  // validated
     return damsph::bench_job(bench);
   }
   if (const int code = damsph::cli::run_map_commands(maps); code >= 0) return code;
