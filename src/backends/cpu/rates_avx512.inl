@@ -13,21 +13,18 @@
 #error "define DAMSPH_AVX512 (the target attribute, or nothing) before including rates_avx512.inl"
 #endif
 
-// The components of `left` (at most 8; lanes past it are 0) consecutive
-// Vec<D> from p (D doubles each, no padding): D loads of 8 doubles, split
-// by two-source permutes.
 // Doubles p[from] ... p[from + 7] of the n that may be read, 0 past them.
-DAMSPH_AVX512 inline __m512d load_part(const Real* p, std::uint32_t n,
-                                                                     std::uint32_t from) {
+DAMSPH_AVX512 inline __m512d load_part(const Real* p, std::uint32_t n, std::uint32_t from) {
   const std::uint32_t have = n > from ? n - from : 0;
   const __mmask8 mask = have >= 8 ? __mmask8(0xff) : __mmask8((1u << have) - 1u);
   return _mm512_maskz_loadu_pd(mask, p + from);
 }
 
+// The components of `left` (at most 8; lanes past it are 0) consecutive
+// Vec<D> from p (D doubles each, no padding): D loads of 8 doubles, split
+// by two-source permutes.
 template <int D>
-DAMSPH_AVX512 inline void load_components(const Real* p,
-                                                                        std::uint32_t left,
-                                                                        __m512d* out) {
+DAMSPH_AVX512 inline void load_components(const Real* p, std::uint32_t left, __m512d* out) {
   const std::uint32_t n = D * (left < 8 ? left : 8);  // doubles to read
   if constexpr (D == 3) {
     const __m512d a = load_part(p, n, 0), b = load_part(p, n, 8), c = load_part(p, n, 16);
@@ -106,8 +103,7 @@ DAMSPH_AVX512 std::uint32_t filter_row_avx512(
 // One field of 8 candidates into the block at m: the kept lanes, rounded to
 // float, compressed to the front of a register and stored whole (the lanes
 // past the kept ones are overwritten later or never read).
-DAMSPH_AVX512 inline void append_kept(float* field, std::uint32_t m,
-                                                                   __mmask8 keep, __m512d v) {
+DAMSPH_AVX512 inline void append_kept(float* field, std::uint32_t m, __mmask8 keep, __m512d v) {
   _mm256_storeu_ps(field + m, _mm256_maskz_compress_ps(keep, _mm512_maskz_cvtpd_ps(keep, v)));
 }
 
