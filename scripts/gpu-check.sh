@@ -9,7 +9,7 @@
 #    written on a host thread while the GPU steps) and checks its outputs;
 # 4. benchmarks the SPHERIC Test 2 dam break (cases/spheric-dambreak-3d.xml:
 #    Verlet, Wendland, h = 2 dp, Molteni 0.1, alpha 0.02, DBC, CFL 0.2) at
-#    dp 0.02 (119,809 particles) and dp 0.0053 (5,075,903), 100 timed steps
+#    dp 0.02 (114,223 particles) and dp 0.0053 (5,012,923), 100 timed steps
 #    each: ms per step, particle-steps/s and GPU bytes per particle
 #    (cudaMemGetInfo). Targets (issue 6): <= 6 ms/step, <= 100 B/particle.
 #    Then dp 0.0053 with double pair terms (--precision double), 50 steps;

@@ -191,7 +191,7 @@ std::string gated_dam_break_3d() {
     <gamma value="7"/><speedsystem value="0" auto="true"/><coefsound value="20"/>
     <speedsound value="0" auto="true"/><hdp value="2.0"/><cflnumber value="0.2"/></constantsdef>
   <geometry><definition dp="0.02"><pointmin x="-0.05" y="-0.05" z="-0.05"/><pointmax x="1" y="0.5" z="0.6"/></definition>
-    <commands><mainlist>
+    <commands><mainlist><setdrawmode mode="full"/>
       <setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0.02" y="0.02" z="0.02"/><size x="0.16" y="0.2" z="0.2"/></drawbox>
       <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0"/><size x="0.6" y="0.24" z="0.3"/></drawbox>
       <setmkbound mk="1"/><drawbox><boxfill>left</boxfill><point x="0.2" y="0.02" z="0.02"/><size x="0" y="0.2" z="0.26"/></drawbox>

@@ -22,7 +22,7 @@ const char* plane_2d = R"(<pointmin x="0" y="0.5" z="0"/><pointmax x="1" y="0.5"
 // The mainlist starts on line 2 of the file.
 std::string case_text(const std::string& mainlist, const std::string& definition) {
   return "<case><casedef><geometry><definition dp=\"0.1\">" + definition +
-         "</definition><commands><mainlist>\n" + mainlist +
+         "</definition><commands><mainlist><setdrawmode mode=\"full\"/>\n" + mainlist +
          "\n</mainlist></commands></geometry></casedef></case>";
 }
 
@@ -335,10 +335,11 @@ TEST(CaseDrawTransform, MatrixSaveLoadReset) {
   EXPECT_EQ(nodes_of(build(fluid + move + R"(<rotate ang="30" x="1" y="1" z="0"/>)" + "<matrixreset/>" + point)),
             (Nodes{{1, 1, 1}}));
   // The transforms are kept in the command list.
+  // (case_text's mainlist starts with setdrawmode full.)
   const CaseSpec spec = read_case_text(case_text(fluid + move + point, unit_3d), "draw.xml");
-  ASSERT_EQ(spec.commands.size(), 3u);
-  EXPECT_EQ(spec.commands[1].type, GeometryCommand::Type::Move);
-  EXPECT_EQ(spec.commands[2].transform.m[0][3], 0.1);
+  ASSERT_EQ(spec.commands.size(), 4u);
+  EXPECT_EQ(spec.commands[2].type, GeometryCommand::Type::Move);
+  EXPECT_EQ(spec.commands[3].transform.m[0][3], 0.1);
 }
 
 TEST(CaseDrawTransform, MalformedInput) {

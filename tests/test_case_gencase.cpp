@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "case/case_reader.hpp"
@@ -22,6 +24,24 @@ TEST(CaseGenCase, DamBreakTotalsMatchGenCase) {
   EXPECT_EQ(count_at(0.013), 54178u);
   EXPECT_EQ(count_at(0.0085), 171496u);
   EXPECT_EQ(count_at(0.0062), 415345u);
+}
+
+// SPHERIC Test 2 (cases/spheric-dambreak-3d.xml, no setdrawmode) at dp 0.03
+// with pointmin -0.1: GenCase v5.0 fills the water column with 23,760
+// particles (issue 26), a rule measured on other boxes (solid_box.hpp): the
+// column's nearest-node box is x 70..111, y 3..37, z 3..22; its inner nodes
+// 71..110 x 4..36 x 4..21 are 23,760, the walls taking the face columns.
+TEST(CaseGenCase, SphericWaterColumnMatchesGenCase) {
+  std::ifstream in(std::string(DAMSPH_SOURCE_DIR) + "/cases/spheric-dambreak-3d.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::string from = "<pointmin x=\"-0.05\" y=\"-0.05\" z=\"-0.05\" />";
+  const std::size_t at = xml.find(from);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, from.size(), "<pointmin x=\"-0.1\" y=\"-0.1\" z=\"-0.1\" />");
+  const InitialParticles particles = build_particles(read_case_text(xml, "spheric-dambreak-3d.xml", 0.03));
+  EXPECT_EQ(std::count(particles.kind.begin(), particles.kind.end(), ParticleKind::Fluid), 23760);
 }
 
 TEST(CaseGenCase, DamBreakMksAndOrder) {

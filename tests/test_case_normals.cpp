@@ -51,7 +51,7 @@ std::string case_xml(double dp, const Point3& low, const Point3& high, const std
                      const std::string& mainlist, const std::string& normals) {
   return "<case><casedef>\n<constantsdef><coefh value=\"1\"/></constantsdef>\n<geometry>\n<definition dp=\"" +
          num(dp) + "\">" + xyz("pointmin", low[0], low[1], low[2]) + xyz("pointmax", high[0], high[1], high[2]) +
-         "</definition>\n<commands>\n" + lists + "<mainlist>\n" + mainlist + "</mainlist>\n</commands>\n"
+         "</definition>\n<commands>\n" + lists + "<mainlist><setdrawmode mode=\"full\"/>\n" + mainlist + "</mainlist>\n</commands>\n"
          "</geometry>\n" + normals + "</casedef></case>\n";
 }
 
@@ -82,7 +82,7 @@ struct Tank2D {
     const double w = 3 * dp, d = dp / 2;
     const std::string shapes = "<setnormalinvert invert=\"true\"/>\n<setmkbound mk=\"0\"/>\n" +
                                box("bottom | left | right", x0 + d, 0, z0 + d, x1 - d, 0, top + w);
-    const std::string mainlist = "<runlist name=\"GeometryForNormals\"/>\n<setmkfluid mk=\"0\"/>\n" +
+    const std::string mainlist = "<runlist name=\"GeometryForNormals\"/><setdrawmode mode=\"full\"/>\n<setmkfluid mk=\"0\"/>\n" +
                                  box("solid", x0, 0, z0, 0.4, 0, 0.3) + "<setmkbound mk=\"0\"/>\n" +
                                  box("solid", x0 - w, 0, z0 - w, x1 + w, 0, z0) +
                                  box("solid", x0 - w, 0, z0, x0, 0, top) + box("solid", x1, 0, z0, x1 + w, 0, top) +
@@ -184,7 +184,7 @@ TEST(CaseNormals, Box3DFacesEdgesAndCorners) {
   const double dp = 0.1, d = dp / 2, w = 3 * dp;
   const std::string shapes = "<setnormalinvert invert=\"true\"/>\n<setmkbound mk=\"0\"/>\n" +
                              box("bottom | left | right | front | back", d, d, d, 1 - d, 1 - d, 1.5);
-  const std::string mainlist = "<runlist name=\"GeometryForNormals\"/>\n<setmkfluid mk=\"0\"/>\n" +
+  const std::string mainlist = "<runlist name=\"GeometryForNormals\"/><setdrawmode mode=\"full\"/>\n<setmkfluid mk=\"0\"/>\n" +
                                box("solid", 0, 0, 0, 1, 1, 0.5) + "<setmkbound mk=\"0\"/>\n" +
                                box("solid", -w, -w, -w, 1 + w, 1 + w, 0) + box("solid", -w, -w, 0, 0, 1 + w, 1) +
                                box("solid", 1, -w, 0, 1 + w, 1 + w, 1) + box("solid", 0, -w, 0, 1, 0, 1) +

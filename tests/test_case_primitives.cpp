@@ -19,7 +19,7 @@ const char* plane_2d = R"(<pointmin x="0" y="0.5" z="0"/><pointmax x="1" y="0.5"
 std::string case_text(const std::string& mainlist, const std::string& definition = unit_3d,
                       const std::string& casedef_tail = "") {
   return "<case><casedef><geometry><definition dp=\"0.1\">" + definition +
-         "</definition><commands><mainlist>\n" + mainlist + "\n</mainlist></commands></geometry>" +
+         "</definition><commands><mainlist><setdrawmode mode=\"full\"/>\n" + mainlist + "\n</mainlist></commands></geometry>" +
          casedef_tail + "</casedef></case>";
 }
 
@@ -212,6 +212,9 @@ TEST(CasePrimitives, ClippedShapesAreReported) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0].where.line, 4);
   EXPECT_NE(warnings[0].message.find("beyond the <definition>"), std::string::npos);
+  // x nodes 8..18 (0.8 to 1.8), 11 to 18 outside: 8 x 2 x 2 fluid particles lost.
+  EXPECT_NE(warnings[0].message.find("32 of its fluid particles lie outside it"), std::string::npos)
+      << warnings[0].message;
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ const char* valid_case = R"(<case>
 <pointmin x="0" y="0" z="0"/>
 <pointmax x="1" y="1" z="1"/>
 </definition>
-<commands><mainlist>
+<commands><mainlist><setdrawmode mode="full"/>
 <setmkbound mk="0"/>
 <drawbox><boxfill>bottom | left</boxfill><point x="0" y="0" z="0"/><size x="1" y="1" z="1"/></drawbox>
 <setmkfluid mk="0"/>

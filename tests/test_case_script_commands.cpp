@@ -23,7 +23,7 @@ const char* plane_2d = R"(<pointmin x="0" y="0.5" z="0"/><pointmax x="1" y="0.5"
 // Lists go on line 1; the mainlist starts on line 2.
 std::string case_text(const std::string& mainlist, const std::string& definition, const std::string& lists) {
   return "<case><casedef><geometry><definition dp=\"0.1\">" + definition + "</definition><commands>" + lists +
-         "<mainlist>\n" + mainlist + "\n</mainlist></commands></geometry></casedef></case>";
+         "<mainlist><setdrawmode mode=\"full\"/>\n" + mainlist + "\n</mainlist></commands></geometry></casedef></case>";
 }
 
 InitialParticles build(const std::string& mainlist, const std::string& definition = unit_3d,

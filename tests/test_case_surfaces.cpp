@@ -29,7 +29,7 @@ const char* plane_2d = R"(<pointmin x="0" y="0.5" z="0"/><pointmax x="1" y="0.5"
 std::string case_text(const std::string& mainlist, const std::string& definition,
                       const std::string& lists = "") {
   return "<case><casedef><geometry><definition dp=\"0.1\">" + definition + "</definition><commands>" +
-         lists + "<mainlist>\n" + mainlist + "\n</mainlist></commands></geometry></casedef></case>";
+         lists + "<mainlist><setdrawmode mode=\"full\"/>\n" + mainlist + "\n</mainlist></commands></geometry></casedef></case>";
 }
 
 InitialParticles build(const std::string& mainlist, const std::string& definition = unit_3d) {

@@ -72,8 +72,10 @@ struct DomainExpression {
   bool given = false;  // written in the case (not the implicit default)
 };
 
-/// <setdrawmode mode=>: full = solid + faces.
-enum class DrawMode { Full, Solid, Face, Wire };
+/// <setdrawmode mode=>: full = solid + faces. Default: no setdrawmode yet
+/// (GenCase's default): as full, except that a solid box is drawn as in
+/// solid mode (case_impl/solid_box.hpp: measured on GenCase's output).
+enum class DrawMode { Default, Full, Solid, Face, Wire };
 
 /// The faces of a box, named as in DualSPHysics' <boxfill>.
 enum class BoxFace { Bottom = 0, Top, Left, Right, Front, Back };  // zmin zmax xmin xmax ymin ymax
@@ -129,7 +131,7 @@ struct GeometryCommand {
   SourceLocation where;
   Type type = Type::SetMkVoid;
   int mk = 0;                          // SetMkFluid, SetMkBound: mkfluid / mkbound
-  DrawMode draw_mode = DrawMode::Full; // SetDrawMode
+  DrawMode draw_mode = DrawMode::Default; // SetDrawMode
   BoxFill fill;                        // DrawBox
   Point3 point{}, size{};              // DrawBox, FillBox: corner and size of the box (m); DrawSphere: centre
   Point3 seed{};                       // FillBox, FillPoint: where the flood fill starts

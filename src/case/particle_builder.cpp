@@ -118,15 +118,22 @@ void run_drawing(Lattice& lattice, const Pen& pen, ShapeBook& book, const Geomet
     warnings->push_back({command.where, "<" + command.name + "> covers no lattice node "
                                         "inside the definition and drew nothing"});
   } else if (result.clipped) {
+    const bool fluid = pen.ink == Pen::Ink::Fluid;
+    const std::string what = fluid ? "fluid particles" : pen.ink == Pen::Ink::Void ? "nodes" : "boundary particles";
+    const std::string lost = result.outside > 0
+                                 ? std::to_string(result.outside) + " of its " + what + " lie outside it and were "
+                                 : std::string("its ") + what + " outside it were ";
     warnings->push_back({command.where, "<" + command.name + "> extends beyond the "
-                                        "<definition> pointmin/pointmax; nodes outside it "
-                                        "were not created"});
+                                        "<definition> pointmin/pointmax: " + lost +
+                                        (pen.ink == Pen::Ink::Void ? "left alone" : "not created") +
+                                        (fluid ? " (the case holds less water than the shape; widen "
+                                                 "pointmin/pointmax to keep them)" : "")});
   }
 }
 
 /// setactive, setshapemode, setnormalinvert, shapeout, resetdraw. resetdraw
 /// restores what the script starts with (damsph's reading; GenCase's list
-/// is not public): no pen, draw mode full, particles and shapes drawn, no
+/// is not public): no pen, GenCase's default draw mode, particles and shapes drawn, no
 /// shape mode, normals not inverted. The transform is kept.
 void run_shape_command(const GeometryCommand& command, Pen& pen, ShapeBook& book) {
   switch (command.type) {

@@ -37,7 +37,7 @@ struct Pen {
   enum class Ink { None, Fluid, Bound, Void };
   Ink ink = Ink::None;
   std::uint16_t mk = 0;
-  DrawMode mode = DrawMode::Full;
+  DrawMode mode = DrawMode::Default;  // no setdrawmode yet
 };
 
 class Lattice {

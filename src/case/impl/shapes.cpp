@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "case/impl/solid_box.hpp"
 #include "case/impl/transform.hpp"
 
 namespace damsph::case_impl {
@@ -115,6 +116,31 @@ std::size_t paint_block(Lattice& lattice, const Pen& pen, const IndexBox& box) {
 
 bool differs(const IndexBox& a, const IndexBox& b) { return a.low != b.low || a.high != b.high; }
 
+/// A solid box in GenCase's default (or solid) draw mode, `corners` being
+/// the nearest nodes of its corners (solid_box.hpp).
+DrawResult draw_solid_box(Lattice& lattice, const Pen& pen, const IndexBox& corners) {
+  const SolidBoxNodes shape = solid_box_nodes(corners, lattice.dp());
+  DrawResult result;
+  std::size_t total = volume(shape.inner);
+  result.nodes = paint_block(lattice, pen, lattice.clipped(shape.inner));
+  const std::int64_t k0 = shape.inner.low[2], k1 = shape.inner.high[2];
+  if (k1 >= k0) {
+    const Index3& count = lattice.count();
+    const std::int64_t c0 = std::max<std::int64_t>(k0, 0), c1 = std::min(k1, count[2] - 1);
+    for (const auto& column : shape.face_columns) {
+      total += static_cast<std::size_t>(k1 - k0 + 1);
+      if (column[0] < 0 || column[0] >= count[0] || column[1] < 0 || column[1] >= count[1]) continue;
+      for (std::int64_t k = c0; k <= c1; ++k) {
+        lattice.paint({column[0], column[1], k}, pen);
+        ++result.nodes;
+      }
+    }
+  }
+  result.outside = total - result.nodes;
+  result.clipped = result.outside > 0;
+  return result;
+}
+
 }  // namespace
 
 namespace {
@@ -184,7 +210,11 @@ DrawResult draw_box(Lattice& lattice, const Pen& pen, const GeometryCommand& com
   DrawResult result;
   result.clipped = differs(box, inside);
   if (fill.solid) {
+    if (!lattice.two_d() && (pen.mode == DrawMode::Default || pen.mode == DrawMode::Solid)) {
+      return draw_solid_box(lattice, pen, box);
+    }
     result.nodes = paint_block(lattice, pen, inside);
+    result.outside = volume(box) - volume(inside);
     return result;
   }
   for (int f = 0; f < 6; ++f) {
@@ -290,9 +320,19 @@ namespace {
 struct Cylinder {
   Point3 a, axis;  // axis = b - a
   double length2, radius, tolerance;
+  // Both ends on the same node (an axis shorter than about dp): the disc
+  // through a perpendicular to the axis as written (unit vector `flat`).
+  bool is_flat = false;
+  Point3 flat{};
 
   bool contains(const Point3& p) const {
     Point3 d{p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+    if (is_flat) {
+      const double along = d[0] * flat[0] + d[1] * flat[1] + d[2] * flat[2];
+      if (std::fabs(along) > tolerance) return false;
+      for (int i = 0; i < 3; ++i) d[i] -= along * flat[i];
+      return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= radius + tolerance;
+    }
     double t = 0;
     if (length2 > 0) t = (d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2]) / length2;
     const double length = std::sqrt(length2);
@@ -335,6 +375,17 @@ DrawResult paint_solid(Lattice& lattice, const Pen& pen, const Point3& low, cons
         lattice.paint(n, pen);
         ++result.nodes;
       }
+  // The nodes the shape has beyond the definition, when counting them costs
+  // no more than a few times the draw itself.
+  if (result.clipped && !surface_only && volume(search) <= 4 * volume(inside) + 1000000) {
+    for (n[2] = search.low[2]; n[2] <= search.high[2]; ++n[2])
+      for (n[1] = search.low[1]; n[1] <= search.high[1]; ++n[1])
+        for (n[0] = search.low[0]; n[0] <= search.high[0]; ++n[0]) {
+          if (!inside.contains(n) && (!lattice.two_d() || n[1] == 0) && contains(lattice.position(n))) {
+            ++result.outside;
+          }
+        }
+  }
   return result;
 }
 
@@ -345,13 +396,22 @@ DrawResult draw_cylinder(Lattice& lattice, const Pen& pen, const GeometryCommand
   Point3 a = transform_point(command.transform, command.axis_begin);
   Point3 b = transform_point(command.transform, command.axis_end);
   if (lattice.two_d()) a[1] = b[1] = lattice.position({0, 0, 0})[1];
+  const Point3 written{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double written_length =
+      std::sqrt(written[0] * written[0] + written[1] * written[1] + written[2] * written[2]);
+  if (written_length == 0 && !lattice.two_d()) {
+    throw CaseError(command.where, "the two <point> of <drawcylinder> are the same, so it has no "
+                                   "axis; give the two ends of the axis");
+  }
+  a = lattice.position(lattice.nearest_node(a));  // GenCase's axis ends are nodes (shapes.hpp)
+  b = lattice.position(lattice.nearest_node(b));
   Cylinder cylinder{a, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, 0, command.radius,
                     1e-6 * lattice.dp()};
   cylinder.length2 = cylinder.axis[0] * cylinder.axis[0] + cylinder.axis[1] * cylinder.axis[1] +
                      cylinder.axis[2] * cylinder.axis[2];
   if (cylinder.length2 == 0 && !lattice.two_d()) {
-    throw CaseError(command.where, "the two <point> of <drawcylinder> are the same, so it has no "
-                                   "axis; give the two ends of the axis");
+    cylinder.is_flat = true;
+    for (int d = 0; d < 3; ++d) cylinder.flat[d] = written[d] / written_length;
   }
   Point3 low, high;
   for (int d = 0; d < 3; ++d) {
@@ -369,6 +429,7 @@ DrawResult paint_nodes(Lattice& lattice, const Pen& pen, const std::set<Index3>&
   for (const Index3& n : nodes) {
     if (!all.contains(n)) {
       result.clipped = true;
+      ++result.outside;
       continue;
     }
     lattice.paint(n, pen);

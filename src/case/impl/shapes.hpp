@@ -21,13 +21,16 @@
 namespace damsph::case_impl {
 
 struct DrawResult {
-  std::size_t nodes = 0;  // nodes written (or erased)
-  bool clipped = false;   // part of the shape lay outside the definition
+  std::size_t nodes = 0;    // nodes written (or erased)
+  bool clipped = false;     // part of the shape lay outside the definition
+  std::size_t outside = 0;  // of those, the nodes the shape has there (0: not counted)
 };
 
 /// <drawbox>: the nodes nearest to the box's bounds on each axis and all
-/// between (solid), or the planes of those nodes for the listed faces. In 2D
-/// y is the plane, and front/back are ignored.
+/// between (solid in full mode), or the planes of those nodes for the listed
+/// faces. A solid box in GenCase's default or solid draw mode (3D) is drawn
+/// as solid_box.hpp says: the inner nodes of that node box and a few columns
+/// of its vertical faces. In 2D y is the plane, and front/back are ignored.
 DrawResult draw_box(Lattice& lattice, const Pen& pen, const GeometryCommand& command);
 
 /// <fillbox>, <fillpoint>: flood fill (6-connected, 4 in 2D) from the node
@@ -38,8 +41,11 @@ DrawResult draw_box(Lattice& lattice, const Pen& pen, const GeometryCommand& com
 /// outside the box or on a node the modefill does not fill.
 DrawResult fill_box(Lattice& lattice, const Pen& pen, const GeometryCommand& command);
 
-/// <drawcylinder>: solid/full: the nodes within radius of the axis segment
-/// (within 1e-6 dp); face/wire: those of them with a neighbour outside.
+/// <drawcylinder>: the axis ends go to their nearest nodes (GenCase's rule:
+/// its 140 random cylinders have the lattice-point counts of discs centred
+/// on a node, N(r) = 1, 5, 9, 13, 21, ...); solid/full: the nodes within
+/// radius of that axis segment (within 1e-6 dp), ends included; face/wire:
+/// those of them with a neighbour outside.
 DrawResult draw_cylinder(Lattice& lattice, const Pen& pen, const GeometryCommand& command);
 
 /// <drawpoint>, <drawpoints>: the node nearest to each point (the draw mode

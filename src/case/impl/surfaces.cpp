@@ -260,7 +260,7 @@ DrawResult draw_surface(Lattice& lattice, const Pen& pen, const GeometryCommand&
 DrawResult draw_prism(Lattice& lattice, const Pen& pen, const GeometryCommand& command) {
   const std::vector<Face> faces = world_faces(lattice, command, false);
   std::set<Index3> nodes;
-  if (pen.mode == DrawMode::Full || pen.mode == DrawMode::Solid) {
+  if (pen.mode == DrawMode::Default || pen.mode == DrawMode::Full || pen.mode == DrawMode::Solid) {
     inside_nodes(lattice, faces, false, nodes);
     for (const Face& face : faces) {
       rasterize_face(lattice, face, [&](const Index3& node, double axial) {
