@@ -20,6 +20,7 @@
 // as the guide describes them.
 #include "case/impl/geometry_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -44,6 +45,16 @@ void read_definition(const XmlSource& source, const pugi::xml_node& geometry, do
       geometry, "definition",
       "add <definition dp=\"...\"> with <pointmin x y z/> and <pointmax x y z/>");
   spec.definition_where = source.where(definition);
+  // GenCase has one lattice per case; a second <definition> would be ignored
+  // without a word (damsph reads the first), so the case is refused.
+  for (const pugi::xml_node& node : XmlSource::elements(geometry)) {
+    if (node != definition && std::strcmp(node.name(), "definition") == 0) {
+      source.fail(node, "a second <definition> (the first is at line " +
+                            std::to_string(spec.definition_where.line) +
+                            "); a case has one lattice: keep one <definition> (or disable the other "
+                            "as <_definition>)");
+    }
+  }
   if (dp_override > 0) {
     spec.dp = dp_override;
   } else {
@@ -119,6 +130,43 @@ void read_box_extent(const XmlSource& source, const pugi::xml_node& node, Geomet
     const Point3 end = source.point(endpoint);
     for (int d = 0; d < 3; ++d) command.size[d] = end[d] - command.point[d];
   }
+}
+
+/// A <size> of <drawbox> or <fillbox> with a negative component: damsph
+/// extends the box from <point> towards -x (-y, -z), the reading GenCase's XML
+/// guide implies (not checked against GenCase itself), and warns, with the
+/// extent that gives, so that a sign slip does not go unseen. y is the plane
+/// of a 2D case, whose y extent does not matter, so it is not warned about.
+/// A command of a list run several times warns once.
+void warn_negative_size(const XmlSource& source, const pugi::xml_node& node, const GeometryCommand& command,
+                        bool two_d, std::vector<CaseWarning>& warnings) {
+  const pugi::xml_node size = XmlSource::child(node, "size");
+  if (!size) return;
+  const char* axis = "xyz";
+  std::string negative;
+  for (int d = 0; d < 3; ++d) {
+    if (command.size[d] < 0 && !(two_d && d == 1)) {
+      negative += std::string(negative.empty() ? "" : ", ") + axis[d] + " (" + number_text(command.size[d]) + ")";
+    }
+  }
+  if (negative.empty()) return;
+  std::string extent;
+  for (int d = 0; d < 3; ++d) {
+    const double a = command.point[d], b = command.point[d] + command.size[d];
+    extent += std::string(d ? ", " : "") + axis[d] + " " + number_text(std::min(a, b)) + " to " +
+              number_text(std::max(a, b));
+  }
+  std::string message = "<size> of <" + std::string(node.name()) + "> is negative along " + negative +
+                        ": damsph extends the box from <point> towards the negative side, so it spans " +
+                        extent + (is_identity(command.transform) ? "" : " (before the script's move, rotate "
+                                                                        "or scale)") +
+                        " (the reading of a negative size that GenCase's XML guide implies, not checked "
+                        "against GenCase); to silence this, give <point> the low corner and a positive "
+                        "<size>";
+  const SourceLocation where = source.where(size);
+  for (const CaseWarning& w : warnings)
+    if (w.where.line == where.line && w.where.file == where.file && w.message == message) return;
+  warnings.push_back({where, message});
 }
 
 GeometryCommand read_box(const XmlSource& source, const pugi::xml_node& node) {
@@ -672,6 +720,9 @@ struct ScriptReader {
     command.transform = compose(current, local);
     command.name = name;
     command.where = source.where(node);
+    if (command.type == Type::DrawBox || command.type == Type::FillBox) {
+      warn_negative_size(source, node, command, spec.two_d, spec.warnings);
+    }
     return true;
   }
 };

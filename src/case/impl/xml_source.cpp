@@ -1,11 +1,17 @@
 // Locations come from pugixml's offset_debug() (the byte offset of an
 // element in the parsed buffer), turned into a line by binary search in the
-// offsets of the line starts of the same text.
+// offsets of the line starts of the same text. A file in UTF-16 (a byte-order
+// mark, or "<" as its first 16-bit unit) is converted to UTF-8 here, before
+// pugixml sees it, and a UTF-8 byte-order mark is dropped: pugixml's own
+// conversion (encoding_auto) would give offsets in its converted buffer,
+// which the line starts of the raw bytes do not match. The conversion keeps
+// every line break, so lines are those of the file.
 #include "case/impl/xml_source.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
@@ -14,7 +20,85 @@
 
 namespace damsph::case_impl {
 
-XmlSource::XmlSource(std::string file, const std::string& text) : file_(std::move(file)) {
+namespace {
+
+void append_utf8(std::string& out, std::uint32_t code) {
+  if (code < 0x80) {
+    out += static_cast<char>(code);
+  } else if (code < 0x800) {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else if (code < 0x10000) {
+    out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (code >> 18));
+    out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+}
+
+/// The case text as UTF-8 without a byte-order mark: UTF-8 as it is (its
+/// mark dropped), UTF-16 little or big endian (with a mark, or without one
+/// when the first unit is '<', as pugixml detects it) converted.
+std::string as_utf8(const std::string& file, const std::string& raw) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(raw[i]); };
+  const std::size_t size = raw.size();
+  if (size >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) return raw.substr(3);
+  if (size >= 4 && ((byte(0) == 0xFF && byte(1) == 0xFE && byte(2) == 0 && byte(3) == 0) ||
+                    (byte(0) == 0 && byte(1) == 0 && byte(2) == 0xFE && byte(3) == 0xFF))) {
+    throw CaseError({file, 1}, "the file is in UTF-32, which damsph does not read; save it as UTF-8 "
+                               "(or UTF-16)");
+  }
+  bool little = false, big = false;
+  std::size_t first = 0;
+  if (size >= 2 && byte(0) == 0xFF && byte(1) == 0xFE) {
+    little = true;
+    first = 2;
+  } else if (size >= 2 && byte(0) == 0xFE && byte(1) == 0xFF) {
+    big = true;
+    first = 2;
+  } else if (size >= 2 && byte(0) == '<' && byte(1) == 0) {
+    little = true;
+  } else if (size >= 2 && byte(0) == 0 && byte(1) == '<') {
+    big = true;
+  }
+  if (!little && !big) return raw;
+  const char* name = little ? "UTF-16 (little endian)" : "UTF-16 (big endian)";
+  if (size % 2 != 0) {
+    throw CaseError({file, 1}, std::string("the file is in ") + name + " but has an odd number of bytes ("
+                                   + std::to_string(size) + "), so it is cut short or not UTF-16; save it "
+                                   "again as UTF-8 or UTF-16");
+  }
+  const auto unit = [&](std::size_t i) -> std::uint32_t {
+    return little ? byte(i) | (static_cast<std::uint32_t>(byte(i + 1)) << 8)
+                  : (static_cast<std::uint32_t>(byte(i)) << 8) | byte(i + 1);
+  };
+  std::string out;
+  out.reserve(size / 2 + size / 8);
+  int line = 1;
+  for (std::size_t i = first; i < size; i += 2) {
+    std::uint32_t code = unit(i);
+    if (code >= 0xD800 && code <= 0xDBFF && i + 3 < size && unit(i + 2) >= 0xDC00 && unit(i + 2) <= 0xDFFF) {
+      code = 0x10000 + ((code - 0xD800) << 10) + (unit(i + 2) - 0xDC00);
+      i += 2;
+    } else if (code >= 0xD800 && code <= 0xDFFF) {
+      throw CaseError({file, line}, std::string("the file is in ") + name + ", but this line holds an "
+                                        "unpaired surrogate (not a character); fix that character or "
+                                        "save the file again as UTF-8");
+    }
+    if (code == '\n') ++line;
+    append_utf8(out, code);
+  }
+  return out;
+}
+
+}  // namespace
+
+XmlSource::XmlSource(std::string file, const std::string& raw) : file_(std::move(file)) {
+  const std::string text = as_utf8(file_, raw);
   line_starts_.push_back(0);
   for (std::size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') line_starts_.push_back(i + 1);

@@ -17,7 +17,9 @@ namespace damsph::case_impl {
 
 class XmlSource {
  public:
-  /// Parses text; malformed XML throws a CaseError at pugixml's error offset.
+  /// Parses text (UTF-8, with or without a byte-order mark, or UTF-16 LE or
+  /// BE, converted to UTF-8 first); malformed XML throws a CaseError at
+  /// pugixml's error offset.
   XmlSource(std::string file, const std::string& text);
   XmlSource(const XmlSource&) = delete;
   XmlSource& operator=(const XmlSource&) = delete;
