@@ -1,13 +1,20 @@
 // Issue 26: a DualSPHysics user's case file never ends in a crash-like
-// error. A second <definition> is an error; a negative box size is a
-// warning; UTF-16 and UTF-8 files with a byte-order mark read as UTF-8 ones do.
+// error. Cases too large for the memory or for the disk are refused before
+// anything is allocated or written, with the figures; a second <definition>
+// is an error; a negative box size is a warning; UTF-16 and UTF-8 files with
+// a byte-order mark read as UTF-8 ones do.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "app/resource_check.hpp"
 #include "case/case_reader.hpp"
+#include "case/memory_check.hpp"
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
 #include "cli_support.hpp"
@@ -57,11 +64,11 @@ int line_of(const std::string& text, const std::string& part) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 }
 
-/// The CaseError of reading and building, "" if none.
-std::string build_error(const std::string& text) {
+/// The CaseError of reading and building (with `need`), "" if none.
+std::string build_error(const std::string& text, const MemoryNeed* need = nullptr) {
   try {
     CaseSpec spec = read_case_text(text, "big.xml");
-    build_particles(spec, &spec.warnings);
+    build_particles(spec, &spec.warnings, need);
   } catch (const CaseError& error) {
     return error.what();
   }
@@ -69,6 +76,250 @@ std::string build_error(const std::string& text) {
 }
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+/// Sets an environment variable for one scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) { ::setenv(name, value.c_str(), 1); }
+  ~ScopedEnv() { ::unsetenv(name_); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+};
+
+// ---- 1. particles that would not fit in memory ----------------------------
+
+// The node ranges of case_text(dp 1e-5), one node wider on each side: the
+// fluid box x 0..0.4, z 0..0.3 from pointmin -0.05 is nodes 5000..45000 and
+// 5000..35000, so 40003 x 30003; the tank's bottom 80003 nodes, its sides 50003 each.
+constexpr double estimate_at_10_microns = 40003.0 * 30003.0 + 80003.0 + 2 * 50003.0;
+
+TEST(CaseInputErrors, EstimateAddsTheDrawnNodeRanges) {
+  const CaseSpec spec = read_case_text(case_text("0.00001"), "big.xml");
+  const ParticleEstimate e = estimate_particles(spec);
+  EXPECT_DOUBLE_EQ(e.tight, estimate_at_10_microns);
+  EXPECT_DOUBLE_EQ(e.loose, 0);
+  EXPECT_FALSE(e.erases);
+  EXPECT_DOUBLE_EQ(e.lattice_nodes, 105001.0 * 105001.0);
+  // An upper bound of the true count at a coarse dp.
+  CaseSpec coarse = read_case_text(case_text("0.02"), "small.xml");
+  EXPECT_GE(estimate_particles(coarse).total(), static_cast<double>(build_particles(coarse).size()));
+}
+
+TEST(CaseInputErrors, TwoDimensionalDpOfTenMicronsIsRefusedBeforeAllocating) {
+  const std::string text = case_text("0.00001");
+  const CaseSpec spec = read_case_text(text, "big.xml");
+  const MemoryNeed need = run_memory_need(spec, "mixed");
+  const double bytes = estimate_at_10_microns * need.bytes_per_particle;
+  if (available_memory_bytes() > bytes) GTEST_SKIP() << "this machine has " << bytes_text(bytes) << " free";
+  const auto start = std::chrono::steady_clock::now();
+  const std::string message = build_error(text, &need);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 2.0) << "not refused before drawing";
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: ", 0), 0u) << message;
+  EXPECT_TRUE(has(message, "up to about 1.2e9 particles (an estimate")) << message;
+  EXPECT_TRUE(has(message, "damsph run (2D, mixed precision) needs about " +
+                               std::to_string(static_cast<int>(need.bytes_per_particle)) + " bytes per particle: " +
+                               bytes_text(bytes) + " in all"))
+      << message;
+  EXPECT_TRUE(has(message, "GiB of memory available")) << message;
+  EXPECT_TRUE(has(message, "raise dp")) << message;
+  EXPECT_TRUE(has(message, "shrink pointmin..pointmax")) << message;
+}
+
+TEST(CaseInputErrors, TenMicronCaseFailsFastThroughTheProgram) {
+  const std::string dir = fresh_directory("input-memory");
+  const std::string text = case_text("0.00001");
+  const std::string file = write_text(dir + "/case.xml", text);
+  const double least = estimate_at_10_microns * build_memory_need(read_case_text(text, "case.xml")).bytes_per_particle;
+  if (available_memory_bytes() > least) GTEST_SKIP() << "this machine has " << bytes_text(least) << " free";
+  for (const std::string command : {"build", "run"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = run_damsph(command + " " + file + " -o " + dir + "/out-" + command);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_LT(seconds, 10.0);
+    EXPECT_TRUE(has(r.output, "case.xml:" + std::to_string(line_of(text, "<definition")) + ": error: the case could make "
+                              "up to about 1.2e9 particles"))
+        << r.output;
+    EXPECT_TRUE(has(r.output, "damsph " + command + " (2D")) << r.output;
+    EXPECT_TRUE(has(r.output, "of memory available")) << r.output;
+    EXPECT_FALSE(has(r.output, "bad_alloc")) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out-" + command)) << "nothing is created";
+  }
+}
+
+TEST(CaseInputErrors, MemoryRefusalFiguresWithATestMemorySize) {
+  // 2 MiB "available" (the test-only override); the estimate at dp 0.002:
+  // the fluid box 203 x 153 nodes, the tank's bottom 403 and sides 253.
+  const ScopedEnv memory("DAMSPH_TEST_AVAILABLE_MEMORY_BYTES", "2097152");
+  const std::string text = case_text("0.002");
+  const CaseSpec spec = read_case_text(text, "big.xml");
+  const ParticleEstimate e = estimate_particles(spec);
+  EXPECT_DOUBLE_EQ(e.tight, 203.0 * 153.0 + 403.0 + 2 * 253.0);
+  const MemoryNeed need = run_memory_need(spec, "double");
+  const std::string message = build_error(text, &need);
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: ", 0), 0u) << message;
+  EXPECT_TRUE(has(message, "up to about 31968 particles")) << message;
+  EXPECT_TRUE(has(message, "damsph run (2D, double precision)")) << message;
+  EXPECT_TRUE(has(message, bytes_text(e.tight * need.bytes_per_particle) + " in all, but this machine has 2 MiB of "
+                                                                           "memory available"))
+      << message;
+  // dp = 0.002 (available / needed)^(1/2), a little more, to 3 digits.
+  EXPECT_TRUE(has(message, "dp=\"0.00")) << message;
+  // Twice as much memory as the figure: accepted.
+  const ScopedEnv more("DAMSPH_TEST_AVAILABLE_MEMORY_BYTES",
+                       std::to_string(static_cast<long long>(2 * e.tight * need.bytes_per_particle)));
+  EXPECT_EQ(build_error(text, &need), "");
+}
+
+TEST(CaseInputErrors, ErasedCaseIsCountedOnceDrawn) {
+  // A solid wall block hollowed out by setmkvoid: the estimate (before the
+  // erasing) is far above the particles, so only the count can refuse it.
+  const std::string hollow = "<setmkbound mk=\"1\"/>\n<drawbox><boxfill>solid</boxfill><point x=\"0\" y=\"0\" z=\"0.5\"/>"
+                             "<size x=\"0.9\" y=\"0\" z=\"0.45\"/></drawbox>\n<setmkvoid/>\n<drawbox><boxfill>solid"
+                             "</boxfill><point x=\"0.02\" y=\"0\" z=\"0.52\"/><size x=\"0.86\" y=\"0\" z=\"0.41\"/>"
+                             "</drawbox>\n";
+  const std::string text = case_text("0.005", "x=\"0.4\" y=\"0\" z=\"0.3\"", "", hollow);
+  CaseSpec spec = read_case_text(text, "big.xml");
+  const std::size_t count = build_particles(spec).size();
+  const ParticleEstimate e = estimate_particles(spec);
+  EXPECT_TRUE(e.erases);
+  const MemoryNeed need = run_memory_need(spec, "mixed");
+  const MemoryNeed builder = builder_memory(spec);
+  const double available = static_cast<double>(count) * need.bytes_per_particle - 1;
+  ASSERT_LT(e.tight_total() * builder.bytes_per_particle, available) << "the drawing itself must fit";
+  const ScopedEnv memory("DAMSPH_TEST_AVAILABLE_MEMORY_BYTES", std::to_string(static_cast<long long>(available)));
+  const std::string message = build_error(text, &need);
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: the case makes " +
+                              std::to_string(count) + " particles (counted once drawn), and damsph run (2D, mixed "
+                                                      "precision) needs about ",
+                          0),
+            0u)
+      << message;
+  EXPECT_TRUE(has(message, "of memory available; raise dp")) << message;
+}
+
+TEST(CaseInputErrors, LooselyBoundedShapeStopsWhileDrawing) {
+  // A disc: its estimate is its whole bounding square, so it is not refused
+  // before drawing; the lattice's node limit stops it.
+  const std::string disc = "<setmkbound mk=\"2\"/>\n<drawsphere radius=\"0.2\"><point x=\"0.5\" y=\"0\" z=\"0.7\"/>"
+                           "</drawsphere>\n";
+  const std::string text = case_text("0.01", "x=\"0.4\" y=\"0\" z=\"0.3\"", "", disc);
+  const CaseSpec spec = read_case_text(text, "big.xml");
+  const ParticleEstimate e = estimate_particles(spec);
+  EXPECT_GT(e.loose, 0);
+  const MemoryNeed builder = builder_memory(spec);
+  // Room for the box and the tank's nodes (e.tight) and 100 nodes of the disc.
+  const long long available = std::llround((e.tight + 100) * builder.bytes_per_particle);
+  const ScopedEnv memory("DAMSPH_TEST_AVAILABLE_MEMORY_BYTES", std::to_string(available));
+  const std::string message = build_error(text);
+  const std::string limit =
+      std::to_string(static_cast<long long>(static_cast<double>(available) / builder.bytes_per_particle) + 1);
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: the lattice holds " +
+                              limit + " particles by <drawsphere> at line " +
+                              std::to_string(line_of(text, "<drawsphere")) + " (the case's commands could make up to "
+                                                                             "about ",
+                          0),
+            0u)
+      << message;
+  EXPECT_TRUE(has(message, "building the particles needs about")) << message;
+}
+
+TEST(CaseInputErrors, MoreParticlesThanIdsCanNumber) {
+  // 3D: a solid box of 2 x 1 x 1 m at dp 0.5 mm, 1.6e10 nodes.
+  std::string text = case_text("0.0005", "x=\"2\" y=\"1\" z=\"1\"");
+  const std::string pointmax = "<pointmax x=\"1\" y=\"0\"";
+  text.replace(text.find(pointmax), pointmax.size(), "<pointmax x=\"2\" y=\"1\"");
+  const std::string message = build_error(text);
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: the case could make "
+                                                                                      "up to about 1.6e10 particles",
+                          0),
+            0u)
+      << message;
+  EXPECT_TRUE(has(message, "more than the 4.29e9 that damsph can number (its particle ids are 32-bit)")) << message;
+}
+
+TEST(CaseInputErrors, LatticeTooLargeToIndexIsRefusedFirst) {
+  std::string text = case_text("0.0000001", "x=\"0.4\" y=\"0.4\" z=\"0.3\"");
+  const std::string pointmax = "<pointmax x=\"1\" y=\"0\"";
+  text.replace(text.find(pointmax), pointmax.size(), "<pointmax x=\"1\" y=\"1\"");
+  const std::string message = build_error(text);
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: the definition holds "
+                                                                                      "about ",
+                          0),
+            0u)
+      << message;
+  EXPECT_TRUE(has(message, "too many to index")) << message;
+}
+
+// ---- 2. outputs that would not fit on the disk ----------------------------
+
+TEST(CaseInputErrors, OutputEstimateCountsTheSnapshotsAndBoundsTheFiles) {
+  const std::string dir = fresh_directory("input-disk-estimate");
+  const std::string file = write_text(dir + "/case.xml", case_text("0.02"));
+  CaseSpec spec = read_case(file);
+  const InitialParticles particles = build_particles(spec);
+  const SolverSettings settings = resolve_settings(spec, particles);
+  const OutputEstimate e = estimate_run_output(settings, particles.size(), 0, 0);
+  EXPECT_DOUBLE_EQ(e.snapshots, 3);  // t = 0, 0.005 and 0.01
+  const auto r = run_damsph("run " + file + " -o " + dir + "/out -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  double total = 0;
+  int snapshots = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir + "/out")) {
+    if (!entry.is_regular_file()) continue;
+    const double size = static_cast<double>(entry.file_size());
+    total += size;
+    if (entry.path().extension() == ".h5" && entry.path().filename() != "checkpoint.h5") {
+      ++snapshots;
+      EXPECT_LE(size, e.snapshot_bytes) << entry.path();
+    }
+  }
+  EXPECT_EQ(snapshots, 3);
+  EXPECT_LE(static_cast<double>(std::filesystem::file_size(dir + "/out/checkpoint.h5")), e.checkpoint_bytes);
+  EXPECT_LE(total, e.total);
+  // Ends between output times: one more snapshot, at the end.
+  SolverSettings longer = settings;
+  longer.time_max = 0.012;
+  EXPECT_DOUBLE_EQ(estimate_run_output(longer, particles.size(), 0, 0).snapshots, 4);
+  EXPECT_DOUBLE_EQ(estimate_run_output(longer, particles.size(), 3, 0.01).snapshots, 1);
+}
+
+TEST(CaseInputErrors, RunWhoseOutputsWouldNotFitIsRefusedBeforeStarting) {
+  const std::string dir = fresh_directory("input-disk-full");
+  const std::string text = case_text("0.02");
+  const std::string file = write_text(dir + "/case.xml", text);
+  {
+    // The test-only free-space figure: 1 MiB, less than the 3 snapshots and the checkpoint.
+    const ScopedEnv full("DAMSPH_TEST_FREE_BYTES", "1048576");
+    const auto r = run_damsph("run " + file + " -o " + dir + "/out -q");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_EQ(r.output.rfind(file + ":" + std::to_string(line_of(text, "key=\"TimeOut\"")) +
+                                 ": error: the run would write about ",
+                             0),
+              0u)
+        << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one message: " << r.output;
+    EXPECT_TRUE(has(r.output, " to " + dir + "/out: 3 snapshots (t = 0 when new, every TimeOut = 0.005 s up to "
+                                              "TimeMax = 0.01 s, and the end) of up to "))
+        << r.output;
+    EXPECT_TRUE(has(r.output, " particles x 71 bytes), the checkpoint (")) << r.output;
+    EXPECT_TRUE(has(r.output, "but the filesystem there has 1 MiB free; raise TimeOut, shorten TimeMax (or give "
+                              "--tmax), raise dp, or choose a folder on another disk with -o"))
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out")) << "refused before the run folder is made";
+  }
+  {
+    // Enough room: the same run goes ahead.
+    const ScopedEnv plenty("DAMSPH_TEST_FREE_BYTES", "1e12");
+    const auto r = run_damsph("run " + file + " -o " + dir + "/out -q");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/out/snapshots/part_0002.h5"));
+  }
+}
 
 // ---- 3. a second <definition> -------------------------------------------
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "app/jobs.hpp"
+#include "app/resource_check.hpp"
 #include "app/run_state.hpp"
 #include "case/case_reader.hpp"
 #include "case/particle_builder.hpp"
@@ -53,7 +54,8 @@ std::size_t write_normals(const InitialParticles& initial, const RunDirectory& d
 int build_job(const BuildOptions& o) {
   try {
     CaseSpec spec = read_case(o.case_file, o.dp);
-    const InitialParticles initial = build_particles(spec, &spec.warnings);
+    const MemoryNeed need = build_memory_need(spec);
+    const InitialParticles initial = build_particles(spec, &spec.warnings, &need);
     const SolverSettings settings = resolve_settings(spec, initial);
     RunDirectory dir = RunDirectory::create(o.output_dir, o.overwrite);
     for (const CaseWarning& w : spec.warnings)

@@ -14,6 +14,7 @@
 #include "app/gauge_recorder.hpp"
 #include "app/jobs.hpp"
 #include "app/progress.hpp"
+#include "app/resource_check.hpp"
 #include "app/run_state.hpp"
 #include "backends/cpu/thread_pinning.hpp"
 #include "backends/cuda/cuda_backend.hpp"
@@ -313,10 +314,24 @@ int run_job(const RunOptions& options) {
       if (!why.empty()) throw BackendUnavailable("backend 'cuda': " + why);
     }
     CaseSpec spec = read_case(case_file, o.dp);
-    InitialParticles initial = build_particles(spec, &spec.warnings);
+    // Refused before anything is allocated when the particles would not fit
+    // in memory, and before the run folder is made when the outputs would
+    // not fit on its disk (app/resource_check.hpp).
+    const MemoryNeed need = run_memory_need(spec, o.precision);
+    InitialParticles initial = build_particles(spec, &spec.warnings, &need);
     SolverSettings settings = resolve_settings(spec, initial);
     if (o.tmax > 0) settings.time_max = o.tmax;
     settings.pair_precision = o.precision == "double" ? 1 : 2;
+    if (o.resume) {
+      const auto written = checkpoint.integers.find("snapshots");
+      const auto time = checkpoint.reals.find("time");
+      const auto ids = checkpoint.integer_arrays.find("id");
+      check_output_space(spec, settings, ids == checkpoint.integer_arrays.end() ? initial.size() : ids->second.size(),
+                         o.output_dir, false, written == checkpoint.integers.end() ? 0 : written->second,
+                         time == checkpoint.reals.end() ? 0.0 : time->second);
+    } else {
+      check_output_space(spec, settings, initial.size(), o.output_dir, o.overwrite, 0, 0.0);
+    }
     if (!o.resume) dir = std::make_unique<RunDirectory>(RunDirectory::create(o.output_dir, o.overwrite));
 
     RunLog log(dir->log(), o.quiet ? nullptr : &std::cout);

@@ -95,6 +95,21 @@ const typename Map::mapped_type& value(const Map& m, const std::string& name) {
 }
 }  // namespace
 
+double snapshot_bytes_per_particle() {
+  using S = SnapshotData;
+  return sizeof(decltype(S::position)::value_type) + sizeof(decltype(S::velocity)::value_type) +
+         sizeof(decltype(S::density)::value_type) + sizeof(decltype(S::pressure)::value_type) +
+         sizeof(decltype(S::id)::value_type) + sizeof(decltype(S::mk)::value_type) +
+         sizeof(decltype(S::kind)::value_type);
+}
+
+template <int D>
+double checkpoint_bytes_per_particle() {
+  // The real arrays of make_checkpoint: four of D columns, two of one and
+  // the reference rows of 3; the integer arrays: id, mk, kind.
+  return (4.0 * D + 2 + 3) * sizeof(double) + 3.0 * sizeof(long long);
+}
+
 template <int D>
 SnapshotData make_snapshot(Simulation<D>& sim, const std::string& case_name) {
   const ParticleArrays<D>& p = sim.particles();
@@ -196,6 +211,8 @@ void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCou
   p.moving = MovingReferences::from(std::move(moving));
 }
 
+template double checkpoint_bytes_per_particle<2>();
+template double checkpoint_bytes_per_particle<3>();
 template SnapshotData make_snapshot<2>(Simulation<2>&, const std::string&);
 template SnapshotData make_snapshot<3>(Simulation<3>&, const std::string&);
 template CheckpointData make_checkpoint<2>(Simulation<2>&, const std::map<std::string, std::string>&);

@@ -21,6 +21,16 @@ SnapshotData make_snapshot(Simulation<D>& sim, const std::string& case_name);
 template <int D>
 CheckpointData make_checkpoint(Simulation<D>& sim, const std::map<std::string, std::string>& meta);
 
+/// What make_snapshot holds per particle, which is also what a snapshot file's
+/// datasets hold per particle (position, velocity, density, pressure, id,
+/// mk, kind: 71 bytes).
+double snapshot_bytes_per_particle();
+/// What make_checkpoint holds per particle, and its file's arrays: position,
+/// velocity, position_old, velocity_old (D values each), density,
+/// density_old, reference (3), id, mk, kind (as int64): 32 D + 64 bytes.
+template <int D>
+double checkpoint_bytes_per_particle();
+
 template <int D>
 void restore_checkpoint(const CheckpointData& data, ParticleArrays<D>& particles,
                         SolverCounters& counters);

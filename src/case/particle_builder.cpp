@@ -12,6 +12,7 @@
 #include "case/particle_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -50,6 +51,13 @@ struct ShapeBook {
     return (pen.ink == Pen::Ink::Bound && mode.bound) || (pen.ink == Pen::Ink::Fluid && mode.fluid) ||
            (pen.ink == Pen::Ink::Void && mode.empty);
   }
+};
+
+/// The node limit reached while drawing this command (memory_check.hpp, step 2).
+struct DrawnTooMany {
+  std::size_t nodes;
+  SourceLocation where;
+  std::string name;
 };
 
 DrawResult run_draw(Lattice& lattice, const Pen& pen, const GeometryCommand& command) {
@@ -112,7 +120,12 @@ void run_drawing(Lattice& lattice, const Pen& pen, ShapeBook& book, const Geomet
     book.recorded.insert(book.recorded.end(), pieces.begin(), pieces.end());
   }
   if (!book.draw_points) return;
-  const DrawResult result = run_draw(lattice, pen, command);
+  DrawResult result;
+  try {
+    result = run_draw(lattice, pen, command);
+  } catch (const case_impl::NodeLimitReached& reached) {
+    throw DrawnTooMany{reached.nodes, command.where, command.name};
+  }
   if (!warnings) return;
   if (result.nodes == 0 && pen.ink != Pen::Ink::Void) {
     warnings->push_back({command.where, "<" + command.name + "> covers no lattice node "
@@ -264,10 +277,57 @@ std::vector<Point3> boundary_normals(const CaseSpec& spec, const ShapeBook& book
 
 }  // namespace
 
-InitialParticles build_particles(const CaseSpec& spec, std::vector<CaseWarning>* warnings) {
+MemoryNeed builder_memory(const CaseSpec& spec) {
+  // glibc's malloc gives a request of n bytes a chunk of n + 8 rounded up to
+  // 16, 32 at least.
+  const auto chunk = [](std::size_t bytes) {
+    return static_cast<double>(std::max<std::size_t>(32, (bytes + 8 + 15) / 16 * 16));
+  };
+  // A lattice node: the unordered_map's node (next pointer, key, NodeOwner)
+  // and up to two bucket pointers (the table holds at least one per node,
+  // about two after a rehash or a reserve_more of a block that overlaps).
+  const double node = chunk(sizeof(void*) + sizeof(std::pair<const std::uint64_t, case_impl::NodeOwner>)) +
+                      2.0 * sizeof(void*);
+  // While a command draws, its nodes are also in its temporaries.
+  double temporary = 0;
+  for (const GeometryCommand& c : spec.commands) {
+    if (c.type == Type::FillBox || c.type == Type::FillPoint) {
+      // fill_box: the region (Index3) and the visited set (a hash node of the key, its buckets).
+      temporary = std::max(temporary, sizeof(case_impl::Index3) + chunk(sizeof(void*) + sizeof(std::uint64_t)) +
+                                          2.0 * sizeof(void*));
+    } else if (c.type == Type::DrawPoints || c.type == Type::DrawLine || c.type == Type::DrawSurface ||
+               c.type == Type::DrawPrism || c.type == Type::DrawFileStl) {
+      // std::set<Index3>: a red-black node (three pointers and the colour) and the Index3.
+      temporary = std::max(temporary, chunk(4 * sizeof(void*) + sizeof(case_impl::Index3)));
+    }
+  }
+  // Sorting: the nodes and one Entry each. Then the entries and the
+  // particles (position, velocity, mk, kind); with normals, the search's
+  // two vectors and a flag per particle.
+  const double sorting = node + sizeof(Entry);
+  double particles = sizeof(Entry) + 2.0 * sizeof(Point3) + sizeof(std::uint16_t) + sizeof(ParticleKind);
+  if (spec.normals.active) particles += 2.0 * sizeof(Point3) + 1;
+  return {std::max({node + temporary, sorting, particles}), "building the particles"};
+}
+
+InitialParticles build_particles(const CaseSpec& spec, std::vector<CaseWarning>* warnings, const MemoryNeed* need) {
+  // The memory check (memory_check.hpp): the estimate first (its lattice
+  // refuses a definition too large to index), before anything is allocated.
+  const ParticleEstimate estimate = estimate_particles(spec);
+  const MemoryNeed builder = builder_memory(spec);
+  const MemoryNeed& wanted = need && need->bytes_per_particle > builder.bytes_per_particle ? *need : builder;
+  const double available = available_memory_bytes();
+  check_estimate(spec, estimate, builder, wanted, available);
   Lattice lattice(spec.pointmin, spec.pointmax, spec.dp, spec.two_d, spec.definition_where);
+  const double node_limit = std::floor(available / builder.bytes_per_particle);
+  if (node_limit < 1e18) lattice.set_node_limit(static_cast<std::size_t>(node_limit));
   ShapeBook book;
-  run_commands(spec, lattice, book, warnings);
+  try {
+    run_commands(spec, lattice, book, warnings);
+  } catch (const DrawnTooMany& drawn) {
+    fail_drawn_nodes(spec, drawn.nodes, drawn.where, drawn.name, builder, available, estimate);
+  }
+  check_count(spec, lattice.nodes().size(), wanted, available);
 
   std::vector<char> moving(65536, 0), has_bound(65536, 0);  // indexed by mk
   for (const MotionSpec& motion : spec.motions) moving[motion.mkbound + spec.mk_bound_first] = 1;

@@ -55,21 +55,26 @@ std::vector<fs::path> entries_where(const fs::path& folder, Predicate wanted) {
   return found;
 }
 
-/// Removes the standard outputs of a previous run from `folder` (--overwrite).
-void remove_previous_run(const fs::path& folder) {
-  for (const char* name : standard_files) remove_entry(folder / name);
-  for (const fs::path& entry : entries_where(folder, is_temporary)) remove_entry(entry);
+/// The standard outputs of a previous run in `folder`: visit(path) for each
+/// (those that do not exist too).
+template <class Visit>
+void for_each_previous_output(const fs::path& folder, Visit visit) {
+  for (const char* name : standard_files) visit(folder / name);
+  for (const fs::path& entry : entries_where(folder, is_temporary)) visit(entry);
   const auto snapshot_file = [](const std::string& name) {
     return snapshot_index(name) >= 0 || is_temporary(name);
   };
-  for (const fs::path& entry : entries_where(folder / "snapshots", snapshot_file)) remove_entry(entry);
+  for (const fs::path& entry : entries_where(folder / "snapshots", snapshot_file)) visit(entry);
   // The in-run gauges (gauges/<name>.csv): a gauge the new case no longer
   // has must not be left looking like one of its results.
   const auto gauge_file = [](const std::string& name) {
     return name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0;
   };
-  for (const fs::path& entry : entries_where(folder / "gauges", gauge_file)) remove_entry(entry);
+  for (const fs::path& entry : entries_where(folder / "gauges", gauge_file)) visit(entry);
 }
+
+/// Removes the standard outputs of a previous run from `folder` (--overwrite).
+void remove_previous_run(const fs::path& folder) { for_each_previous_output(folder, remove_entry); }
 
 bool is_empty_folder(const std::string& path) {
   std::error_code error;
@@ -103,6 +108,17 @@ void make_folder(const std::string& path) {
 }
 
 }  // namespace
+
+double RunDirectory::previous_run_bytes(const std::string& path) {
+  double bytes = 0;
+  for_each_previous_output(path, [&](const fs::path& entry) {
+    std::error_code error;
+    if (!fs::is_regular_file(entry, error)) return;
+    const std::uintmax_t size = fs::file_size(entry, error);
+    if (!error) bytes += static_cast<double>(size);
+  });
+  return bytes;
+}
 
 int snapshot_index(const std::string& file_name) {
   constexpr std::size_t prefix = 5, suffix = 3;  // "part_" and ".h5"

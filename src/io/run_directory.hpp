@@ -27,6 +27,9 @@ class RunDirectory {
   /// outputs of a previous run listed above are removed first (snapshots
   /// and temporary files included); other files are left alone.
   static RunDirectory create(const std::string& path, bool overwrite);
+  /// The bytes of the files that create(path, true) would remove (the
+  /// standard outputs of a previous run there); 0 when there are none.
+  static double previous_run_bytes(const std::string& path);
   /// An existing run folder to resume (--resume): it must hold checkpoint.h5.
   static RunDirectory open_existing(const std::string& path);
   /// The names of the run folder `path`, checking and creating nothing (for

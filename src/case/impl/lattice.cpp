@@ -83,6 +83,7 @@ void Lattice::paint(const Index3& n, const Pen& pen) {
     case Pen::Ink::Bound: nodes_[key(n)] = {pen.mk, false}; break;
     case Pen::Ink::None: break;
   }
+  if (nodes_.size() > node_limit_) throw NodeLimitReached{nodes_.size()};
 }
 
 }  // namespace damsph::case_impl

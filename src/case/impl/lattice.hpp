@@ -3,7 +3,9 @@
 // mk. Later draws overwrite earlier ones on the same node, as in GenCase.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <unordered_map>
 
@@ -24,6 +26,13 @@ struct IndexBox {
       if (n[d] < low[d] || n[d] > high[d]) return false;
     return true;
   }
+};
+
+/// Thrown by Lattice::paint when more nodes hold particles than the limit
+/// allows (set_node_limit): the memory check of build_particles, which
+/// turns it into a CaseError.
+struct NodeLimitReached {
+  std::size_t nodes;
 };
 
 /// What a node holds.
@@ -79,7 +88,11 @@ class Lattice {
     const auto found = nodes_.find(key(n));
     return found == nodes_.end() ? nullptr : &found->second;
   }
-  void reserve_more(std::size_t extra) { nodes_.reserve(nodes_.size() + extra); }
+  /// Room for extra more nodes (never beyond the node limit).
+  void reserve_more(std::size_t extra) { nodes_.reserve(std::min(nodes_.size() + extra, node_limit_)); }
+  /// From now on paint throws NodeLimitReached when more than limit nodes
+  /// would hold particles (none by default).
+  void set_node_limit(std::size_t limit) { node_limit_ = limit; }
   /// Frees the nodes (the lattice's geometry stays: position, index_of).
   void release_nodes() { std::unordered_map<std::uint64_t, NodeOwner>().swap(nodes_); }
   const std::unordered_map<std::uint64_t, NodeOwner>& nodes() const { return nodes_; }
@@ -90,6 +103,7 @@ class Lattice {
   bool two_d_;
   Index3 count_{};
   std::unordered_map<std::uint64_t, NodeOwner> nodes_;
+  std::size_t node_limit_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace damsph::case_impl
