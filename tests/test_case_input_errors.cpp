@@ -218,14 +218,16 @@ TEST(CaseInputErrors, LooselyBoundedShapeStopsWhileDrawing) {
   const std::string message = build_error(text);
   const std::string limit =
       std::to_string(static_cast<long long>(static_cast<double>(available) / builder.bytes_per_particle) + 1);
-  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) + ": error: the lattice holds " +
-                              limit + " particles by <drawsphere> at line " +
-                              std::to_string(line_of(text, "<drawsphere")) + " (the case's commands could make up to "
-                                                                             "about ",
+  EXPECT_EQ(message.rfind("big.xml:" + std::to_string(line_of(text, "<definition")) +
+                              ": error: drawing stopped at <drawsphere> (line " +
+                              std::to_string(line_of(text, "<drawsphere")) + "): the lattice holds " + limit +
+                              " particles already, and building the particles at about ",
                           0),
             0u)
       << message;
-  EXPECT_TRUE(has(message, "building the particles needs about")) << message;
+  EXPECT_TRUE(has(message, " bytes per node has used up the " + bytes_text(static_cast<double>(available)) +
+                               " of memory available (the case's commands could make up to about "))
+      << message;
 }
 
 TEST(CaseInputErrors, MoreParticlesThanIdsCanNumber) {

@@ -343,11 +343,12 @@ void fail_drawn_nodes(const CaseSpec& spec, std::size_t nodes, const SourceLocat
                       const ParticleEstimate& estimate) {
   const double bytes = static_cast<double>(nodes) * builder.bytes_per_particle;
   throw CaseError(spec.definition_where,
-                  "the lattice holds " + count_text(static_cast<double>(nodes)) + " particles by <" + name +
-                      "> at line " + std::to_string(command.line) + " (the case's commands could make up to about " +
-                      count_text(estimate.total()) + ", an estimate), and " + builder.what + " needs about " +
-                      count_text(builder.bytes_per_particle) + " bytes per node: " + bytes_text(bytes) +
-                      " already, more than the " + bytes_text(available) + " of memory available" +
+                  "drawing stopped at <" + name + "> (line " + std::to_string(command.line) +
+                      "): the lattice holds " + count_text(static_cast<double>(nodes)) + " particles already, and " +
+                      builder.what + " at about " + count_text(builder.bytes_per_particle) +
+                      " bytes per node has used up the " + bytes_text(available) +
+                      " of memory available (the case's commands could make up to about " +
+                      count_text(estimate.total()) + " particles, an estimate)" +
                       advice(spec, std::max(bytes, estimate.total() * builder.bytes_per_particle), available));
 }
 
