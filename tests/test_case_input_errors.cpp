@@ -18,6 +18,7 @@
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
 #include "cli_support.hpp"
+#include "case_text_support.hpp"
 
 namespace damsph {
 namespace {
@@ -58,11 +59,7 @@ std::string case_text(const std::string& dp = "0.02", const std::string& fluid_s
 )";
 }
 
-int line_of(const std::string& text, const std::string& part) {
-  const auto at = text.find(part);
-  EXPECT_NE(at, std::string::npos) << part;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-}
+using testing_support::line_of;
 
 /// The CaseError of reading and building (with `need`), "" if none.
 std::string build_error(const std::string& text, const MemoryNeed* need = nullptr) {

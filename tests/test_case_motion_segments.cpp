@@ -12,6 +12,7 @@
 #include "solver/motion_timeline.hpp"
 #include "physics/kernels.hpp"
 #include "test_io_support.hpp"
+#include "case_text_support.hpp"
 
 namespace damsph {
 namespace {
@@ -46,11 +47,7 @@ std::string case_with_motion(const std::string& segments) {
 )";
 }
 
-int line_of(const std::string& text, const std::string& part) {
-  const auto at = text.find(part);
-  EXPECT_NE(at, std::string::npos) << part;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-}
+using testing_support::line_of;
 
 class CaseMotionSegments : public testing::IoTest {
  protected:

@@ -16,6 +16,7 @@
 
 #include "case/case_reader.hpp"
 #include "case/particle_builder.hpp"
+#include "case_text_support.hpp"
 
 namespace damsph {
 namespace {
@@ -57,11 +58,7 @@ std::string case_xml(double dp, const Point3& low, const Point3& high, const std
 
 InitialParticles build(const std::string& text) { return build_particles(read_case_text(text, "normals.xml")); }
 
-int line_of(const std::string& text, const std::string& part) {
-  const std::size_t at = text.find(part);
-  EXPECT_NE(at, std::string::npos) << part;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
+using testing_support::line_of;
 
 void expect_error(const std::string& text, const std::string& at, const std::string& hint) {
   try {

@@ -10,6 +10,7 @@
 #include "case/case_reader.hpp"
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
+#include "case_text_support.hpp"
 
 namespace damsph {
 namespace {
@@ -49,11 +50,7 @@ std::string with(const std::string& from, const std::string& to, std::string tex
   return text;
 }
 
-int line_of(const std::string& text, const std::string& part) {
-  const auto at = text.find(part);
-  EXPECT_NE(at, std::string::npos) << part;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-}
+using testing_support::line_of;
 
 // Runs the whole case pipeline and returns the CaseError's message ("" if none).
 std::string error_of(const std::string& text, double dp_override = 0) {

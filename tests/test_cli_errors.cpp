@@ -4,6 +4,7 @@
 
 
 #include "cli_support.hpp"
+#include "case_text_support.hpp"
 
 namespace damsph {
 namespace {
@@ -43,10 +44,7 @@ std::string good_case(const std::string& dp = "dp=\"0.02\"", const std::string& 
 }
 
 /// Line of the first occurrence of `needle` in text (1-based).
-int line_of(const std::string& text, const std::string& needle) {
-  const auto at = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-}
+using testing_support::line_of;
 
 void expect_error(const std::string& name, const std::string& xml, int line, const std::string& hint) {
   const std::string dir = fresh_directory("cli-" + name);
