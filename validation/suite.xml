@@ -73,4 +73,24 @@
         length="0.3" n="60" quick_n="60" quick="false" gate_x="0.5975" opening="3" contraction="0.611"
         level_x="0.1 0.2" window="0.3 0.6" slip="1" bound="0.1" same_as="sluice-gate-20dp" same_within="0.1"
         seconds="100" quick_seconds="100" />
+  <!-- Metric water-height: the water height at the case's swl gauges (the
+       surface z on each vertical line above its point0 on the floor; a dry
+       line reads 0) against the measured heights of the data's columns, the
+       k-th gauge with the k-th column, at the data's times (every 0.01 s)
+       in window; the error is RMS((h_sim - h_data) / h0) over all gauges'
+       samples, h0 the initial depth. length is the tank's width (dp =
+       length / n; n = 25: dp 0.04 m, 4 dp across the box). SPHERIC Test 2
+       (Kleefsman et al. 2005): window 0-2 s, the dam-break wave past the
+       box, its impact on the far wall (x = 0) and the reflected wave over
+       H1 (t = 1.3 s) and H2 (1.7 s); the reflected bore reaches H3 just
+       after 2 s, and from then on the water sloshes, breaks and traps air
+       (not modelled: single phase). Slip mode 2 (no-slip): real walls, as
+       for the collapses. improvement 0: issue 25 asks that mDBC be no
+       worse than DBC on the 3D benchmark (mDBC <= DBC); bound: the error
+       measured (docs/validation.md section 9) plus about 20 %. Not quick
+       (3D: 23 min on 2 cores at n = 25, DBC 4 min, mDBC 19 min); only the full run (the all option of damsph validate) runs it. -->
+  <case name="spheric-test2" file="cases/spheric-test2.xml" metric="water-height"
+        data="data/kleefsman-2005_marin_water-heights.csv" gauges="H1 H2 H3 H4"
+        columns="h_x0496_H1_m h_x0992_H2_m h_x1488_H3_m h_x2638_H4_m" h0="0.55" window="0 2"
+        length="1" n="25" quick="false" slip="2" bound="0.105" improvement="0" seconds="1400" />
 </suite>

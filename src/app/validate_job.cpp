@@ -6,6 +6,7 @@
 // fails.
 #include <pugixml.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -28,7 +29,10 @@
 #include "io/atomic_file.hpp"
 #include "io/io_error.hpp"
 #include "post/dam_break_solution.hpp"
+#include "post/fluid_probe.hpp"
 #include "post/surge_front.hpp"
+#include "post/water_height.hpp"
+#include "post/water_level.hpp"
 #include "solver/point_conversion.hpp"
 #include "solver/simulation.hpp"
 
@@ -58,7 +62,22 @@ struct SuiteCase {
   // times (s) and the stations' range (m, every dp).
   double h0 = 0, hr = 0, dam_x = 0, station0 = 0, station1 = 0;
   std::vector<double> times;
+  // water-height: the case's swl gauges (their water height is swl_z -
+  // point0 z) and the data's columns they are compared with, in the same
+  // order; h0 (the normalising depth) and window (s) as above.
+  std::vector<std::string> gauges, columns;
 };
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream s(text);
+  std::vector<std::string> out;
+  for (std::string w; s >> w;) out.push_back(w);
+  return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 bool parse_pair(const std::string& text, double& a, double& b) {
   std::istringstream s(text);
@@ -96,10 +115,20 @@ std::vector<SuiteCase> read_suite(const std::string& path) {
     c.name = need("name").as_string();
     c.file = need("file").as_string();
     c.metric = need("metric").as_string();
-    if (c.metric != "surge-front" && c.metric != "gate-discharge" && c.metric != "dam-break-profile")
+    if (c.metric != "surge-front" && c.metric != "gate-discharge" && c.metric != "dam-break-profile" &&
+        c.metric != "water-height")
       suite_error(path, c.line, "metric '" + c.metric + "' is not one damsph computes; use surge-front, "
-                                "gate-discharge or dam-break-profile");
-    if (c.metric == "dam-break-profile") {
+                                "gate-discharge, dam-break-profile or water-height");
+    if (c.metric == "water-height") {
+      c.data = need("data").as_string();
+      c.h0 = need("h0").as_double();
+      c.gauges = words(need("gauges").as_string());
+      c.columns = words(need("columns").as_string());
+      if (!(c.h0 > 0) || c.gauges.empty() || c.gauges.size() != c.columns.size() ||
+          !parse_pair(need("window").as_string(), c.window0, c.window1) || !(c.window1 > c.window0))
+        suite_error(path, c.line, "water-height needs h0 > 0 (m), gauges=\"G1 G2 ...\" (the case's swl gauges), "
+                                  "as many columns=\"C1 C2 ...\" of the data and window=\"T0 T1\" (s, T1 > T0)");
+    } else if (c.metric == "dam-break-profile") {
       c.h0 = need("h0").as_double();
       c.hr = node.attribute("hr").as_double(0);
       c.dam_x = need("dam_x").as_double();
@@ -168,9 +197,11 @@ std::vector<std::pair<double, double>> read_front_data(const std::string& path) 
   return rows;
 }
 
-/// A 2D case read at dp and ready to run with DBC (boundary 1) or mDBC walls
-/// in the suite's slip mode (the case's normals), its settings in settings.
-std::unique_ptr<Simulation<2>> prepare_run(const SuiteCase& c, const std::string& case_path, double dp,
+/// A case of dimension D read at dp and ready to run with DBC (boundary 1)
+/// or mDBC walls in the suite's slip mode (the case's normals), its
+/// settings in settings.
+template <int D = 2>
+std::unique_ptr<Simulation<D>> prepare_run(const SuiteCase& c, const std::string& case_path, double dp,
                                            int boundary, SolverSettings& settings) {
   CaseSpec spec = read_case(case_path, dp);
   InitialParticles initial = build_particles(spec, &spec.warnings);
@@ -179,8 +210,9 @@ std::unique_ptr<Simulation<2>> prepare_run(const SuiteCase& c, const std::string
     throw IoError(case_path + ": error: the case has no <normals>; mDBC needs them (docs/case-format.md)");
   settings.boundary = boundary;
   settings.slip_mode = boundary == 2 ? c.slip : 1;
-  if (settings.dimension != 2) throw IoError(case_path + ": error: the " + c.metric + " metric is for 2D cases");
-  return std::make_unique<Simulation<2>>(settings, initial);
+  if (settings.dimension != D)
+    throw IoError(fmt::format("{}: error: the {} metric is for {}D cases", case_path, c.metric, D));
+  return std::make_unique<Simulation<D>>(settings, initial);
 }
 
 /// One run of a surge-front case: Z at each data point's time, and Z(T) on
@@ -354,6 +386,105 @@ ProfileReading run_profile(const SuiteCase& c, const std::string& case_path, dou
   return r;
 }
 
+/// The named columns of a measured water-height CSV ('#' comments, a header
+/// line naming t_s and the columns, then numbers), one series each.
+std::vector<HeightSeries> read_height_data(const std::string& path, const std::vector<std::string>& columns) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot read the reference data " + path);
+  std::vector<HeightSeries> out(columns.size());
+  std::vector<std::size_t> index;  // the file's column of each wanted one
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::istringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (index.empty()) {
+      for (const std::string& want : columns) {
+        const auto it = std::find(cells.begin(), cells.end(), want);
+        if (it == cells.end())
+          throw IoError(fmt::format("{}:{}: error: no column '{}' in the header '{}'", path, number, want, line));
+        index.push_back(static_cast<std::size_t>(it - cells.begin()));
+      }
+      continue;
+    }
+    try {
+      const double t = std::stod(cells.at(0));
+      for (std::size_t k = 0; k < columns.size(); ++k) {
+        out[k].time.push_back(t);
+        out[k].height.push_back(std::stod(cells.at(index[k])));
+      }
+    } catch (const std::exception&) {
+      throw IoError(fmt::format("{}:{}: error: expected numbers, got '{}'", path, number, line));
+    }
+  }
+  if (out.empty() || out[0].time.empty()) throw IoError(path + ": error: no data rows");
+  return out;
+}
+
+/// A water-height run: each gauge's height (the swl gauge's surface z above
+/// its point0, docs/case-format.md "In-run gauges") at every data time in
+/// the window, the particle count and the wall time.
+struct HeightReading {
+  std::vector<HeightSeries> gauges;
+  std::size_t particles = 0;
+  double seconds = 0;
+};
+
+template <int D>
+HeightReading run_heights(const SuiteCase& c, const std::string& case_path, double dp, int boundary,
+                          const std::vector<double>& times) {
+  const auto start = std::chrono::steady_clock::now();
+  SolverSettings settings;
+  std::unique_ptr<Simulation<D>> run = prepare_run<D>(c, case_path, dp, boundary, settings);
+  Simulation<D>& sim = *run;
+  std::vector<const GaugeSpec*> gauges;
+  for (const std::string& name : c.gauges) {
+    const GaugeSpec* found = nullptr;
+    for (const GaugeSpec& g : settings.gauges)
+      if (g.name == name && g.type == GaugeSpec::Type::Swl) found = &g;
+    if (!found)
+      throw IoError(fmt::format("{}: error: no swl gauge '{}' in <special><gauges> (the suite's gauges=)", case_path,
+                                name));
+    gauges.push_back(found);
+  }
+  HeightReading r;
+  r.gauges.resize(gauges.size());
+  r.particles = sim.size();
+  for (const double t : times) {
+    if (t < c.window0 || t > c.window1) continue;
+    while (sim.counters().time < t) sim.step();
+    const ParticleArrays<D>& p = sim.particles();
+    FluidSample sample;  // as the in-run gauges see the run (app/gauge_recorder.cpp)
+    sample.dimension = D;
+    sample.time = sim.counters().time;
+    sample.dp = settings.dp;
+    sample.h = settings.h;
+    sample.kernel = settings.kernel == 1 ? KernelType::CubicSpline : KernelType::WendlandC2;
+    sample.mass = sim.physics().mass_fluid;
+    sample.mirror_y0 = D == 3 && settings.symmetry;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != ParticleKind::Fluid) continue;
+      sample.position.push_back(to_point3<D>(p.position[i], settings.plane_y));
+      sample.velocity.push_back(to_point3<D>(p.velocity[i], 0.0));
+      sample.density.push_back(p.density[i]);
+      sample.pressure.push_back(sim.pressure(p.density[i]));
+      sample.id.push_back(p.id[i]);
+    }
+    const FluidProbe probe(sample);
+    for (std::size_t k = 0; k < gauges.size(); ++k) {
+      const GaugeSpec& g = *gauges[k];
+      const Point3 top = water_surface(probe, {g.point, g.point2, g.point_dp, g.mass_limit});
+      r.gauges[k].time.push_back(sample.time);
+      r.gauges[k].height.push_back(top[2] - g.point[2]);
+    }
+  }
+  r.seconds = seconds_since(start);
+  return r;
+}
+
 double rms_error(const std::vector<double>& z, const std::vector<std::pair<double, double>>& data) {
   double sum = 0;
   for (std::size_t k = 0; k < z.size(); ++k) sum += (z[k] - data[k].second) * (z[k] - data[k].second);
@@ -381,10 +512,6 @@ struct SuiteRun {
 
 std::string output_file(const SuiteRun& run, const std::string& name) {
   return (fs::path(run.options.output_dir) / name).string();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 /// A gate-discharge case at dp: prints its row, writes its CSV.
@@ -485,6 +612,54 @@ void validate_profile_case(SuiteRun& run, const SuiteCase& c, const std::string&
     run_plot_script("validate", "plot_validation.py", {csv, output_file(run, c.name + tag + ".png"), c.name + tag});
 }
 
+/// A water-height case at dp: prints its row (and each gauge's errors),
+/// writes its CSV and PNG.
+void validate_height_case(SuiteRun& run, const SuiteCase& c, const std::string& case_path, const fs::path& base,
+                          double dp, const std::string& tag) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<HeightSeries> data = read_height_data((base / c.data).string(), c.columns);
+  const HeightReading dbc = run_heights<3>(c, case_path, dp, 1, data[0].time);
+  const HeightReading mdbc = run_heights<3>(c, case_path, dp, 2, data[0].time);
+  HeightError e_dbc, e_mdbc;
+  std::string per_gauge;
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    const HeightError d = water_height_error(dbc.gauges[k], data[k], c.window0, c.window1, c.h0);
+    const HeightError m = water_height_error(mdbc.gauges[k], data[k], c.window0, c.window1, c.h0);
+    e_dbc += d;
+    e_mdbc += m;
+    per_gauge += fmt::format("{}{} {:.4f} / {:.4f}", k ? ", " : "", c.gauges[k], d.rms(), m.rms());
+  }
+  const double bound = run.full ? c.bound : c.quick_bound;
+  const double improvement = run.full ? c.improvement : c.quick_improvement;
+  const double better = e_dbc.rms() > 0 ? 1 - e_mdbc.rms() / e_dbc.rms() : 0;
+  const bool pass = e_mdbc.rms() <= bound && better >= improvement;
+  run.all_pass = run.all_pass && pass;
+  std::cout << fmt::format("{:<22} {:>10.5g} {:>9.4f} {:>9.4f} {:>7.3f} {:>7.0f}% {:>6}   ({:.0f} s: DBC {:.0f} s, "
+                           "mDBC {:.0f} s, {} particles); per gauge DBC / mDBC: {}\n",
+                           c.name, dp, e_dbc.rms(), e_mdbc.rms(), bound, 100 * better, pass ? "yes" : "NO",
+                           seconds_since(start), dbc.seconds, mdbc.seconds, dbc.particles, per_gauge)
+            << std::flush;
+  run.summary += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", c.name, c.metric, dp, e_dbc.rms(), e_mdbc.rms(),
+                             c.slip, bound, improvement, better, pass ? 1 : 0);
+  std::string table = fmt::format("# {}: water height (m) at the gauges, measured and simulated; t {} .. {} s; "
+                                  "error RMS((h_sim - h_data) / {} m); dp {} m; mDBC slip mode {}\nt",
+                                  c.name, c.window0, c.window1, c.h0, dp, c.slip);
+  for (const std::string& g : c.gauges) table += fmt::format(",h_data_{0},h_dbc_{0},h_mdbc_{0}", g);
+  table += "\n";
+  for (std::size_t i = 0; i < data[0].time.size(); ++i) {
+    const double t = data[0].time[i];
+    if (t < c.window0 || t > c.window1) continue;
+    table += fmt::format("{}", t);
+    for (std::size_t k = 0; k < data.size(); ++k)
+      table += fmt::format(",{},{},{}", data[k].height[i], dbc.gauges[k].at(t), mdbc.gauges[k].at(t));
+    table += "\n";
+  }
+  const std::string csv = output_file(run, c.name + tag + ".csv");
+  write_file_atomically(csv, table);
+  if (run.options.plot)
+    run_plot_script("validate", "plot_validation.py", {csv, output_file(run, c.name + tag + ".png"), c.name + tag});
+}
+
 /// The cases the options select.
 std::vector<SuiteCase> selected_cases(const std::vector<SuiteCase>& cases, const ValidateOptions& o,
                                       const std::string& suite_path) {
@@ -535,6 +710,8 @@ int validate_job(const ValidateOptions& o) {
           validate_gate_case(run, c, case_path, suite_path, c.length / n, tag);
         else if (c.metric == "dam-break-profile")
           validate_profile_case(run, c, case_path, c.length / n, tag);
+        else if (c.metric == "water-height")
+          validate_height_case(run, c, case_path, base, c.length / n, tag);
         else
           validate_front_case(run, c, case_path, base, c.length / n, tag);
       }
