@@ -60,6 +60,9 @@ else()
 endif()
 # GeoTIFF hazard and depth maps (src/io/geotiff.cpp).
 find_package(GDAL REQUIRED)
+# The laboratory image pipeline (src/lab): OpenCV from Debian (libopencv-dev
+# 4.6). Only src/lab and the tests include its headers.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 
 # Version and git hash go into every snapshot header; the header is rewritten
 # (only when it changes) at every build.
@@ -100,6 +103,7 @@ file(GLOB_RECURSE DAMSPH_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/case/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp
   ${CMAKE_SOURCE_DIR}/src/post/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/lab/*.cpp
   ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 if(NOT DAMSPH_HAVE_CUDA)
   # The stand-in that reports "built without CUDA" for --backend cuda.
@@ -140,6 +144,10 @@ if(DAMSPH_HAVE_CUDA)
 endif()
 # GeoTIFF maps (src/io/geotiff.cpp).
 target_link_libraries(damsph_core PRIVATE GDAL::GDAL)
+# OpenCV stays inside src/lab: its headers are not on damsph_core's public path.
+file(GLOB DAMSPH_LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/lab/*.cpp)
+set_source_files_properties(${DAMSPH_LAB_SOURCES} PROPERTIES INCLUDE_DIRECTORIES "${OpenCV_INCLUDE_DIRS}")
+target_link_libraries(damsph_core PRIVATE ${OpenCV_LIBS})
 
 file(GLOB DAMSPH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(damsph ${DAMSPH_CLI_SOURCES})
@@ -162,7 +170,8 @@ if(DAMSPH_BUILD_TESTS)
     message(STATUS "SIMDe not found (Debian: libsimde-dev): the AVX-512 row filters are tested only on CPUs that have AVX-512")
   endif()
   add_executable(damsph_tests ${DAMSPH_TEST_SOURCES})
-  target_link_libraries(damsph_tests PRIVATE damsph_core GTest::gtest)
+  target_link_libraries(damsph_tests PRIVATE damsph_core GTest::gtest ${OpenCV_LIBS})
+  target_include_directories(damsph_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   if(DAMSPH_EMULATED_AVX512)
     target_include_directories(damsph_tests SYSTEM PRIVATE ${DAMSPH_SIMDE_INCLUDE_DIR})
     target_compile_definitions(damsph_tests PRIVATE DAMSPH_TEST_EMULATED_AVX512=1)

@@ -52,6 +52,33 @@ void Progress::update(double time, std::int64_t step, std::size_t particles) {
   std::fflush(out_);
 }
 
+void Progress::update_items(std::size_t done, const char* unit) {
+  if (!enabled_ || done == last_items_) return;
+  const auto now = Clock::now();
+  const double total = time_end_ - time_start_;
+  const bool last = static_cast<double>(done) >= total;
+  if (!last && std::chrono::duration<double>(now - last_print_).count() < (tty_ ? 0.25 : 10.0)) return;
+  last_print_ = now;
+  last_items_ = done;
+  const double wall = std::chrono::duration<double>(now - started_).count();
+  const double fraction = total > 0 ? std::clamp(static_cast<double>(done) / total, 0.0, 1.0) : 1.0;
+  const double rate = static_cast<double>(done) / std::max(wall, 1e-9);
+  const double eta = fraction > 0 ? wall * (1 - fraction) / fraction : -1;
+  if (tty_) {
+    const int width = 30;
+    const int filled = static_cast<int>(fraction * width);
+    fmt::print(out_, "\r[{}{}] {:5.1f}%  {} / {:.0f} {}  {:.1f} {}/s  ETA {}  ",
+               std::string(static_cast<std::size_t>(filled), '#'),
+               std::string(static_cast<std::size_t>(width - filled), ' '), 100 * fraction, done, total, unit, rate,
+               unit, clock_text(eta));
+    drew_bar_ = true;
+  } else {
+    fmt::print(out_, "progress: {} / {:.0f} {} ({:.1f}%), {:.1f} {}/s, ETA {}\n", done, total, unit, 100 * fraction,
+               rate, unit, clock_text(eta));
+  }
+  std::fflush(out_);
+}
+
 void Progress::clear_line() {
   if (enabled_ && tty_ && drew_bar_) {
     fmt::print(out_, "\r\033[K");

@@ -13,6 +13,9 @@ class Progress {
  public:
   Progress(double time_start, double time_end, bool enabled, std::FILE* out = stdout);
   void update(double time, std::int64_t step, std::size_t particles);
+  /// For jobs over items (frames): `done` of time_end items, with items/s
+  /// and ETA; `unit` names them ("frames").
+  void update_items(std::size_t done, const char* unit);
   void finish();
   /// Clears a drawn bar so that a log line can be printed on its own line.
   void clear_line();
@@ -25,6 +28,7 @@ class Progress {
   Clock::time_point started_, last_print_;
   std::int64_t first_step_ = -1;
   bool drew_bar_ = false;
+  std::size_t last_items_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace damsph

@@ -7,6 +7,7 @@
 
 #include "app/front_jobs.hpp"
 #include "app/jobs.hpp"
+#include "cli/lab_commands.hpp"
 #include "cli/map_commands.hpp"
 #include "damsph_version.hpp"
 
@@ -176,6 +177,9 @@ int main(int argc, char** argv) {
   damsph::cli::MapCommands maps;  // damsph depth, damsph hazard
   damsph::cli::add_map_commands(app, maps);
 
+  damsph::cli::LabCommands lab;  // damsph lab calibrate|fronts|depth|synthetic
+  damsph::cli::add_lab_commands(app, lab);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -203,6 +207,7 @@ int main(int argc, char** argv) {
     return damsph::bench_job(bench);
   }
   if (const int code = damsph::cli::run_map_commands(maps); code >= 0) return code;
+  if (const int code = damsph::cli::run_lab_commands(lab); code >= 0) return code;
   if (*iso_cmd) return damsph::isosurface_job(iso);
   if (*report_cmd) return damsph::report_job(report);
   if (*front_cmd) return damsph::front_job(front);

@@ -1,0 +1,42 @@
+// The frames of an experiment: a folder of images (16-bit TIFF, 8-bit PNG /
+// JPEG / TIFF, sorted by name) or a video file (OpenCV's videoio). next()
+// is safe to call from several threads: each call hands out the next frame
+// (every `every`-th) with its number in the sequence.
+#pragma once
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace damsph::lab {
+
+/// The image files of a folder that OpenCV reads (.tif .tiff .png .jpg
+/// .jpeg .bmp), by name. std::runtime_error if none.
+std::vector<std::string> list_frames(const std::string& folder);
+
+class FrameSource {
+ public:
+  /// A folder or a video file; `every` >= 1. Throws naming the path.
+  FrameSource(const std::string& path, int every = 1);
+  /// Frames that next() will hand out in all.
+  std::size_t count() const { return count_; }
+  /// The next frame: its number (0 = the first of the folder or video), its
+  /// name (file, or "video frame N") and the grey image (8 or 16 bit).
+  /// False when all were handed out. Thread-safe. Throws for an unreadable frame.
+  bool next(int& number, std::string& name, cv::Mat& image);
+  /// Frame `number` on its own (for a background frame); not thread-safe.
+  cv::Mat frame(int number, std::string* name = nullptr);
+
+ private:
+  std::string path_;
+  std::vector<std::string> files_;  // empty for a video
+  cv::VideoCapture video_;
+  int every_ = 1, video_frames_ = 0, video_position_ = 0;
+  std::size_t count_ = 0, handed_ = 0;
+  std::mutex mutex_;
+};
+
+}  // namespace damsph::lab
