@@ -55,7 +55,7 @@ void add_lab_commands(CLI::App& app, LabCommands& l) {
   l.fronts->add_option("--edge-margin", f.fronts.settings.edge_margin,
                        "Front points this close to a mask or the frame's edge are left out (px; default 2)")
       ->check(CLI::Range(0, 100));
-  l.fronts->add_option("--overlay-scale", f.fronts.overlay_scale, "Scale of the overlay PNGs (default 1, 0.5 above 1280 px)")
+  l.fronts->add_option("--overlay-scale", f.fronts.overlay_scale, "Scale of the overlay PNGs (default: 800 px wide at most)")
       ->check(CLI::Range(0.05, 4.0));
   l.fronts->add_flag("!--no-overlays", f.overlays, "No overlay PNGs");
   l.fronts->add_flag("--overwrite", f.overwrite, "Write into a non-empty output folder");

@@ -13,17 +13,6 @@ namespace {
 
 std::string size_text(int w, int h) { return std::to_string(w) + " x " + std::to_string(h) + " px"; }
 
-// 8-bit normalised value of one row: (bg - f) / bg * 255, clamped.
-template <typename T>
-void normalise_row(const T* frame, const float* inv_bg, std::uint8_t* out, int n) {
-  for (int i = 0; i < n; ++i) {
-    const float f = static_cast<float>(frame[i]);
-    float v = (1.0f - f * inv_bg[i]) * 255.0f;
-    v = std::min(255.0f, std::max(0.0f, v));
-    out[i] = static_cast<std::uint8_t>(v + 0.5f);
-  }
-}
-
 }  // namespace
 
 cv::Mat visible_region(const Calibration& calib, const std::vector<MaskPolygon>& masks, const std::string& masks_name) {
@@ -95,12 +84,12 @@ cv::Mat FrameNormaliser::normalise(const cv::Mat& frame, const std::string& fram
   if (frame.depth() != background_depth_)
     throw std::runtime_error(frame_name + ": frame of " + (frame.depth() == CV_16U ? "16" : "8") +
                              " bits; the background has " + (background_depth_ == CV_16U ? "16" : "8"));
-  cv::Mat n(frame.size(), CV_8U);
-  for (int y = 0; y < frame.rows; ++y) {
-    const float* inv = inverse_background_.ptr<float>(y);
-    if (frame.depth() == CV_16U) normalise_row(frame.ptr<std::uint16_t>(y), inv, n.ptr<std::uint8_t>(y), frame.cols);
-    else normalise_row(frame.ptr<std::uint8_t>(y), inv, n.ptr<std::uint8_t>(y), frame.cols);
-  }
+  // n = 255 (1 - frame / background), rounded and clamped to 0..255, in
+  // OpenCV's vectorised passes (three of them beat one scalar loop).
+  cv::Mat ratio, n;
+  frame.convertTo(ratio, CV_32F);
+  cv::multiply(ratio, inverse_background_, ratio);
+  ratio.convertTo(n, CV_8U, -255.0, 255.0);
   cv::Mat u;
   cv::remap(n, u, map1_, map2_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::bitwise_and(u, visible_, u);

@@ -119,17 +119,26 @@ FrameFront FrontExtractor::extract(const cv::Mat& normalised) const {
 }
 
 cv::Mat front_overlay(const cv::Mat& normalised, const cv::Mat& visible, const FrameFront& front, double scale) {
-  cv::Mat grey, colour;
-  cv::Mat shown = normalised.clone();
-  cv::Mat hidden;
-  cv::bitwise_not(visible, hidden);
-  shown.setTo(cv::Scalar(40), hidden);
-  cv::cvtColor(shown, colour, cv::COLOR_GRAY2BGR);
-  if (front.found) {
-    std::vector<std::vector<cv::Point>> outline{front.outline};
-    cv::polylines(colour, outline, true, cv::Scalar(255, 160, 0), std::max(1, cvRound(1 / scale)));
+  // Scaled first, coloured and drawn on the small picture: the full-size
+  // frame is never copied.
+  cv::Mat small, hidden, colour;
+  if (scale != 1.0) {
+    cv::resize(normalised, small, cv::Size(), scale, scale, cv::INTER_AREA);
+    cv::resize(visible, hidden, small.size(), 0, 0, cv::INTER_NEAREST);
+  } else {
+    small = normalised.clone();
+    hidden = visible;
   }
-  if (scale != 1.0) cv::resize(colour, colour, cv::Size(), scale, scale, cv::INTER_AREA);
+  cv::bitwise_not(hidden, hidden);
+  small.setTo(cv::Scalar(40), hidden);
+  cv::cvtColor(small, colour, cv::COLOR_GRAY2BGR);
+  if (front.found) {
+    std::vector<cv::Point> outline;
+    outline.reserve(front.outline.size());
+    // Fixed-point coordinates (4 fractional bits) keep the scaled line smooth.
+    for (const cv::Point& p : front.outline) outline.emplace_back(cvRound(p.x * scale * 16), cvRound(p.y * scale * 16));
+    cv::polylines(colour, std::vector<std::vector<cv::Point>>{outline}, true, cv::Scalar(0, 60, 255), 1, cv::LINE_AA, 4);
+  }
   return colour;
 }
 

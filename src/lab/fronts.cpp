@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -31,7 +32,8 @@ FrontsRun run_fronts(const FrontsOptions& o, const std::function<void(std::size_
   const std::vector<MaskPolygon> masks = o.masks.empty() ? std::vector<MaskPolygon>{} : read_masks(o.masks);
   const FrameNormaliser normaliser(calib, background, bg_name, masks, o.masks);
   const FrontExtractor extractor(calib, normaliser.visible(), o.settings);
-  const double scale = o.overlay_scale > 0 ? o.overlay_scale : (calib.width > 1280 ? 0.5 : 1.0);
+  // An integer reduction (1/k) takes the fast path of INTER_AREA.
+  const double scale = o.overlay_scale > 0 ? o.overlay_scale : 1.0 / std::ceil(calib.width / 800.0);
   if (!o.overlay_dir.empty()) fs::create_directories(o.overlay_dir);
 
   FrontsRun run;

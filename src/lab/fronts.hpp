@@ -39,7 +39,7 @@ struct FrontsOptions {
   int every = 1;               // every K-th frame (previews)
   FrontSettings settings;
   std::string overlay_dir;     // PNG overlays here; empty: none
-  double overlay_scale = 0;    // 0: 1 up to 1280 px wide, else 0.5
+  double overlay_scale = 0;    // 0: 1/k, 800 px wide at most (the overlays cost time)
   int threads = 0;             // 0: OpenMP default
 };
 

@@ -213,14 +213,18 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
       world.at<cv::Point2d>(v, u) = cv::Point2d(X, Y);
     }
   const std::string ext = s.sixteen_bit ? ".tif" : ".png";
-  write_image((fs::path(folder) / ("background" + ext)).string(), render(s, world, 0, false, rng));
+  if (!cv::imwrite((fs::path(folder) / ("background" + ext)).string(), render(s, world, 0, false, rng),
+                   {cv::IMWRITE_TIFF_COMPRESSION, 1}))
+    throw std::runtime_error((fs::path(folder) / ("background" + ext)).string() + ": cannot write the image");
   ++files;
   bool failed = false;
 #pragma omp parallel for schedule(dynamic) reduction(|| : failed)
   for (int n = 0; n < s.frames; ++n) {
     std::mt19937 frame_rng(s.seed * 7919u + static_cast<unsigned>(n) + 1u);
     const cv::Mat f = render(s, world, n / s.fps, true, frame_rng);
-    failed = failed || !cv::imwrite((fs::path(folder) / "frames" / cv::format("frame_%05d", n)).string() + ext, f);
+    // Uncompressed TIFF, as lab cameras write them (OpenCV's default, LZW, decodes 7 times slower).
+    failed = failed || !cv::imwrite((fs::path(folder) / "frames" / cv::format("frame_%05d", n)).string() + ext, f,
+                                    {cv::IMWRITE_TIFF_COMPRESSION, 1});
   }
   if (failed) throw std::runtime_error((fs::path(folder) / "frames").string() + ": cannot write the frames");
   return files + s.frames;
