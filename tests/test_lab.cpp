@@ -8,11 +8,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "cli_support.hpp"
+#include "post_support.hpp"
 #include "lab/calibration.hpp"
 #include "lab/depth_map.hpp"
 #include "lab/fronts.hpp"
@@ -291,4 +294,119 @@ TEST(LabCli, CommandsRunAndFailWithAClearMessage) {
   r = run_damsph("lab fronts " + out + "/nothing -c " + d.calib + " --background-frame 0 -o " + out + "/f2");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("nothing: no such frames folder"), std::string::npos) << r.output;
+}
+
+// A video file (MJPG in AVI, 8 bit) instead of a folder, the background
+// taken from its first frame (dry: the frames are rendered with water, so
+// frame 0 of a separate dry video is used here as the background image).
+TEST(LabFronts, ReadAVideoFile) {
+  const std::string dir = fresh_directory("lab-video");
+  SyntheticSetup s = small_setup();
+  s.sixteen_bit = false;
+  s.boards = 0;
+  s.frames = 4;
+  write_synthetic(dir, s);
+  cv::VideoWriter video(dir + "/frames.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), s.fps,
+                        cv::Size(s.width, s.height), false);
+  if (!video.isOpened()) GTEST_SKIP() << "this OpenCV writes no MJPG video";
+  for (int n = 0; n < s.frames; ++n) video.write(cv::imread(dir + cv::format("/frames/frame_%05d.png", n), cv::IMREAD_GRAYSCALE));
+  video.release();
+  const Calibration truth = synthetic_camera(s);
+  write_calibration(dir + "/truth_calib.yaml", truth);
+  FrontsOptions o;
+  o.frames = dir + "/frames.avi";
+  o.calibration = dir + "/truth_calib.yaml";
+  o.background = dir + "/background.png";
+  o.masks = dir + "/masks.txt";
+  const FrontsRun run = run_fronts(o);
+  ASSERT_EQ(run.fronts.size(), 4u);
+  for (const FrontLines& f : run.fronts) {
+    ASSERT_TRUE(f.found);
+    const double radius = synthetic_radius(s, f.frame / s.fps);
+    const double area = M_PI * radius * radius / 2;
+    EXPECT_NEAR(f.wetted_area, area, 0.1 * area) << f.frame;  // JPEG's loss: a looser bound
+  }
+}
+
+// OpenCV stays in src/lab: no other source names its headers, and the lab
+// headers that other layers include are free of them.
+TEST(LabLayer, OpenCvStaysInSrcLab) {
+  const fs::path src = fs::path(DAMSPH_SOURCE_DIR) / "src";
+  std::set<std::string> included;  // lab headers included from outside src/lab
+  for (const auto& e : fs::recursive_directory_iterator(src)) {
+    if (!e.is_regular_file()) continue;
+    const std::string text = testing_support::read_text(e.path().string());
+    const bool in_lab = e.path().parent_path().filename() == "lab";
+    if (!in_lab) {
+      EXPECT_EQ(text.find("opencv2/"), std::string::npos) << e.path();
+      for (std::size_t at = text.find("#include \"lab/"); at != std::string::npos; at = text.find("#include \"lab/", at + 1))
+        included.insert(text.substr(at + 10, text.find('"', at + 10) - at - 10));
+    }
+  }
+  EXPECT_FALSE(included.empty());
+  for (const std::string& h : included)
+    EXPECT_EQ(testing_support::read_text((src / h).string()).find("opencv2/"), std::string::npos) << h;
+}
+
+// `damsph lab compare` against a run of a uniform 2 cm layer over the
+// camera's floor: the fronts are compared by `damsph front`, the depths at a
+// point are the experiment's (the disc) and the model's (2 cm) side by side.
+TEST(LabCli, CompareAgainstARun) {
+  const LabData& d = lab_data();
+  const std::string out = fresh_directory("lab-compare");
+  const RunDirectory dir = RunDirectory::create(out + "/run", false);
+  const double dp = 0.005;
+  // The first snapshot sets the front's map (the particles' extent); the
+  // later ones, smaller, have a front inside it.
+  for (int k = 0; k < 3; ++k)
+    damsph::testing::write_run_snapshot(dir, k, 0.1 * k,
+                                        k == 0 ? damsph::testing::uniform_layer(dp, 1.5 * dp, 0, -0.3, 80, 120, 4, 0, 1000, {1, 0, 0})
+                                               : damsph::testing::uniform_layer(dp, 1.5 * dp, 0, -0.15, 40, 60, 4, 0, 1000, {1, 0, 0}));
+  auto r = run_damsph("lab depth " + d.dir + "/frames -c " + d.calib + " --background " + d.dir +
+                      "/background.tif --grid 0,-0.3,0.4,0.3,0.01 --every 4 -q -o " + out + "/depth");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_damsph("lab fronts " + d.dir + "/frames -c " + d.calib + " --background " + d.dir + "/background.tif --masks " +
+                 d.dir + "/masks.txt --no-overlays -q -o " + out + "/fronts");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_damsph("lab compare " + out + "/run --fronts " + out + "/fronts/fronts.csv --depth " + out +
+                 "/depth --point 0.1,0 --impact 0 0 --no-plot -o " + out + "/compare");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/compare/front/front_comparison.csv")) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/compare/sectors/sectors.csv")) << r.output;
+  std::ifstream in(out + "/compare/depth_points.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "instant,experiment time [s],model time [s],x [m],y [m],experiment depth [m],model depth [m],"
+                  "model - experiment [m]");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    double v[8];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                          &v[6], &v[7]),
+              8)
+        << line;
+    EXPECT_NEAR(v[5], synthetic_depth(d.setup, 0.1, 0, v[1]), 0.002) << line;  // the cell's centre is 5 mm off
+    EXPECT_NEAR(v[6], 4 * dp, 0.002) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+}
+
+// Lambert-Beer calibrated from images of known uniform depth: a and b come
+// back close to the law the frames were rendered with.
+TEST(LabCli, DepthCalibratedFromImagesOfKnownDepth) {
+  const LabData& d = lab_data();
+  const std::string out = fresh_directory("lab-known");
+  std::string known;
+  for (const char* h : {"0.005", "0.010", "0.020", "0.030"})
+    known += std::string(" --known ") + d.dir + "/known/depth_" + h + ".tif:" + h;
+  const auto r = run_damsph("lab depth " + d.dir + "/frames -c " + d.calib + " --background " + d.dir +
+                            "/background.tif --grid 0,-0.3,0.4,0.3,0.01 --every 8 -q --a 0 --b 1" + known + " -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  double a = 0, b = 0;
+  const auto at = r.output.find("a = ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + at, "a = %lf, b = %lf", &a, &b), 2) << r.output;
+  EXPECT_NEAR(a, LambertBeer{}.a, 0.005) << r.output;
+  EXPECT_NEAR(b, LambertBeer{}.b, 0.005) << r.output;
 }

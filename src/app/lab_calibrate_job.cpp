@@ -7,7 +7,7 @@
 
 #include "app/lab_jobs.hpp"
 #include "lab/calibration.hpp"
-#include "lab/frame_source.hpp"
+#include "lab/frame_files.hpp"
 
 namespace damsph {
 namespace fs = std::filesystem;

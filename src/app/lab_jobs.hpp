@@ -49,9 +49,22 @@ struct LabSyntheticOptions {
   bool overwrite = false;
 };
 
+struct LabCompareOptions {
+  std::string run_dir;          // the simulation
+  std::string output_dir;
+  std::string fronts;           // `damsph lab fronts`' fronts.csv; empty: no front comparison
+  std::string depth_dir;        // `damsph lab depth`'s output folder; empty: no depth comparison
+  double fps = 41.388;          // camera frame N <-> the run at t = N / fps
+  std::vector<std::string> points;  // "x,y" (m): depths compared there
+  std::vector<double> impact;   // x y (m): sector analysis of both fronts; empty: none
+  bool plot = true;
+  bool overwrite = false;
+};
+
 int lab_calibrate_job(const LabCalibrateOptions& options);
 int lab_fronts_job(const LabFrontsOptions& options);
 int lab_depth_job(const LabDepthOptions& options);
 int lab_synthetic_job(const LabSyntheticOptions& options);
+int lab_compare_job(const LabCompareOptions& options);
 
 }  // namespace damsph

@@ -82,6 +82,20 @@ void add_lab_commands(CLI::App& app, LabCommands& l) {
   l.depth->add_flag("--overwrite", d.overwrite, "Write into a non-empty output folder");
   l.depth->add_flag("-q,--quiet", d.quiet, "No progress bar");
 
+  LabCompareOptions& m = l.compare_options;
+  l.compare = l.lab->add_subcommand("compare", "Experiment against a simulation run: fronts (distance, overlap), "
+                                               "sector speeds, depths at points");
+  l.compare->add_option("run", m.run_dir, "Run directory (3D)")->required()->check(CLI::ExistingDirectory);
+  l.compare->add_option("-o,--output", m.output_dir, "Output folder")->required();
+  l.compare->add_option("--fronts", m.fronts, "fronts.csv of `damsph lab fronts`")->check(CLI::ExistingFile);
+  l.compare->add_option("--depth", m.depth_dir, "Output folder of `damsph lab depth`")->check(CLI::ExistingDirectory);
+  l.compare->add_option("--point", m.points, "x,y (m) where depths are compared, repeatable")->allow_extra_args(false);
+  l.compare->add_option("--impact", m.impact, "Impact point x y (m): sector speeds of both fronts")->expected(2);
+  l.compare->add_option("--fps", m.fps, "Camera frame rate (Hz): frame N against the run at N / fps (default 41.388)")
+      ->check(CLI::PositiveNumber);
+  l.compare->add_flag("!--no-plot", m.plot, "No PNG figures");
+  l.compare->add_flag("--overwrite", m.overwrite, "Write into a non-empty output folder");
+
   LabSyntheticOptions& s = l.synthetic_options;
   l.synthetic = l.lab->add_subcommand("synthetic", "Synthetic lab data of known truth (chessboards, ground points, "
                                                    "masks, background, frames of a spreading disc)");
@@ -103,6 +117,7 @@ int run_lab_commands(LabCommands& l) {
     return lab_fronts_job(l.fronts_options);
   }
   if (*l.depth) return lab_depth_job(l.depth_options);
+  if (*l.compare) return lab_compare_job(l.compare_options);
   if (*l.synthetic) {
     l.synthetic_options.setup.sixteen_bit = !l.eight_bit;
     return lab_synthetic_job(l.synthetic_options);

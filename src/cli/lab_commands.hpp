@@ -1,5 +1,5 @@
 // `damsph lab ...`: the laboratory subcommands (calibrate, fronts, depth,
-// synthetic), kept out of main.cpp so that main only registers and
+// compare, synthetic), kept out of main.cpp so that main only registers and
 // dispatches them.
 #pragma once
 
@@ -11,11 +11,12 @@ namespace damsph::cli {
 
 struct LabCommands {
   CLI::App* lab = nullptr;
-  CLI::App *calibrate = nullptr, *fronts = nullptr, *depth = nullptr, *synthetic = nullptr;
+  CLI::App *calibrate = nullptr, *fronts = nullptr, *depth = nullptr, *synthetic = nullptr, *compare = nullptr;
   LabCalibrateOptions calibrate_options;
   LabFrontsOptions fronts_options;
   LabDepthOptions depth_options;
   LabSyntheticOptions synthetic_options;
+  LabCompareOptions compare_options;
   std::vector<double> breach{0, 0};
   bool eight_bit = false;
 };

@@ -11,11 +11,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-namespace damsph::lab {
+#include "lab/frame_files.hpp"
 
-/// The image files of a folder that OpenCV reads (.tif .tiff .png .jpg
-/// .jpeg .bmp), by name. std::runtime_error if none.
-std::vector<std::string> list_frames(const std::string& folder);
+namespace damsph::lab {
 
 class FrameSource {
  public:

@@ -79,7 +79,8 @@ double light_at(const SyntheticSetup& s, int u, int v) {
   return s.light * (s.sixteen_bit ? 1.0 : 200.0 / 40000.0) * (1 - s.light_falloff * r2);
 }
 
-cv::Mat render(const SyntheticSetup& s, const cv::Mat& world, double t, bool water, std::mt19937& rng) {
+// water < 0: the disc at time t; 0: dry; > 0: a uniform layer of that depth (m).
+cv::Mat render(const SyntheticSetup& s, const cv::Mat& world, double t, double water, std::mt19937& rng) {
   std::normal_distribution<double> gauss(0, 1);
   const int type = s.sixteen_bit ? CV_16U : CV_8U;
   const double top = s.sixteen_bit ? 65535 : 255;
@@ -87,7 +88,7 @@ cv::Mat render(const SyntheticSetup& s, const cv::Mat& world, double t, bool wat
   for (int v = 0; v < s.height; ++v)
     for (int u = 0; u < s.width; ++u) {
       const cv::Point2d p = world.at<cv::Point2d>(v, u);
-      const double h = water ? synthetic_depth(s, p.x, p.y, t) : 0;
+      const double h = water < 0 ? synthetic_depth(s, p.x, p.y, t) : water;
       double i = light_at(s, u, v) * std::exp(-s.law.attenuation(h)) * (1 + s.noise * gauss(rng));
       i = std::min(top, std::max(0.0, std::round(i)));
       if (type == CV_16U) out.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(i);
@@ -213,15 +214,23 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
       world.at<cv::Point2d>(v, u) = cv::Point2d(X, Y);
     }
   const std::string ext = s.sixteen_bit ? ".tif" : ".png";
-  if (!cv::imwrite((fs::path(folder) / ("background" + ext)).string(), render(s, world, 0, false, rng),
+  if (!cv::imwrite((fs::path(folder) / ("background" + ext)).string(), render(s, world, 0, 0.0, rng),
                    {cv::IMWRITE_TIFF_COMPRESSION, 1}))
     throw std::runtime_error((fs::path(folder) / ("background" + ext)).string() + ": cannot write the image");
   ++files;
+  // Uniform layers of known depth, to calibrate the Lambert-Beer law from.
+  fs::create_directories(fs::path(folder) / "known");
+  for (double h : {0.005, 0.01, 0.02, 0.03}) {
+    const std::string path = (fs::path(folder) / "known" / cv::format("depth_%.3f", h)).string() + ext;
+    if (!cv::imwrite(path, render(s, world, 0, h, rng), {cv::IMWRITE_TIFF_COMPRESSION, 1}))
+      throw std::runtime_error(path + ": cannot write the image");
+    ++files;
+  }
   bool failed = false;
 #pragma omp parallel for schedule(dynamic) reduction(|| : failed)
   for (int n = 0; n < s.frames; ++n) {
     std::mt19937 frame_rng(s.seed * 7919u + static_cast<unsigned>(n) + 1u);
-    const cv::Mat f = render(s, world, n / s.fps, true, frame_rng);
+    const cv::Mat f = render(s, world, n / s.fps, -1.0, frame_rng);
     // Uncompressed TIFF, as lab cameras write them (OpenCV's default, LZW, decodes 7 times slower).
     failed = failed || !cv::imwrite((fs::path(folder) / "frames" / cv::format("frame_%05d", n)).string() + ext, f,
                                     {cv::IMWRITE_TIFF_COMPRESSION, 1});

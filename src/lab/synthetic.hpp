@@ -44,7 +44,8 @@ double synthetic_depth(const SyntheticSetup& setup, double x, double y, double t
 double synthetic_radius(const SyntheticSetup& setup, double t);
 
 /// Writes into `folder`: chessboard/board_NN.png, ground_points.txt,
-/// masks.txt, background.(tif|png), frames/frame_NNNNN.(tif|png) at
+/// masks.txt, background.(tif|png), known/depth_H.(tif|png) (uniform
+/// layers of depth H m: 0.005 0.01 0.02 0.03), frames/frame_NNNNN.(tif|png) at
 /// t = N / fps, truth_calibration.yaml (the true camera, a calibration
 /// file) and truth.txt (the disc). Returns the number of
 /// files written.
