@@ -208,6 +208,22 @@ def files(run, *patterns):
     return out
 
 
+def experiment_html(run):
+    """What `damsph lab compare` wrote into RUN/lab-compare: the fronts'
+    distances and overlap per camera frame, their figures, the sectors of
+    both, the depths at points."""
+    out = ""
+    for p in files(run, "lab-compare/front/*comparison*.csv"):
+        header, rows = read_csv(p)
+        out += "<h3>Fronts: model against experiment per camera frame</h3>" + table_html(header, rows, 40)
+    out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/front/*.png")[:6])
+    out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/sectors/*.png"))
+    for p in files(run, "lab-compare/depth_points.csv"):
+        header, rows = read_csv(p)
+        out += "<h3>Depths at points</h3>" + table_html(header, rows, 40)
+    return out
+
+
 def main(run, out_html):
     snaps = sorted(glob.glob(os.path.join(run, "snapshots", "part_*.h5")))
     title = os.path.basename(os.path.abspath(run))
@@ -252,6 +268,9 @@ def main(run, out_html):
         maps += "<p>GeoTIFF maps for GIS: " + ", ".join(html.escape(os.path.relpath(t, run)) for t in tifs) + "</p>"
     parts.append(section("Depth and hazard maps", maps, "run <code>damsph depth RUN</code> and "
                                                         "<code>damsph hazard RUN</code>"))
+    parts.append(section("Experiment against the model", experiment_html(run),
+                         "run <code>damsph lab compare RUN --fronts FRONTS.csv --depth DEPTH</code> "
+                         "(its default output folder, RUN/lab-compare, is shown here)"))
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>damsph report: {html.escape(title)}</title>
 <style>

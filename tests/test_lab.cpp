@@ -369,11 +369,19 @@ TEST(LabCli, CompareAgainstARun) {
                  d.dir + "/masks.txt --no-overlays -q -o " + out + "/fronts");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_damsph("lab compare " + out + "/run --fronts " + out + "/fronts/fronts.csv --depth " + out +
-                 "/depth --point 0.1,0 --impact 0 0 --no-plot -o " + out + "/compare");
+                 "/depth --point 0.1,0 --impact 0 0 --no-plot");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(fs::exists(out + "/compare/front/front_comparison.csv")) << r.output;
-  EXPECT_TRUE(fs::exists(out + "/compare/sectors/sectors.csv")) << r.output;
-  std::ifstream in(out + "/compare/depth_points.csv");
+  // The default folder, RUN/lab-compare, which the run's report shows.
+  const std::string compare = out + "/run/lab-compare";
+  EXPECT_TRUE(fs::exists(compare + "/front/front_comparison.csv")) << r.output;
+  EXPECT_TRUE(fs::exists(compare + "/sectors/sectors.csv")) << r.output;
+  r = run_damsph("report " + out + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = testing_support::read_text(out + "/run/report.html");
+  EXPECT_NE(page.find("Experiment against the model"), std::string::npos);
+  EXPECT_NE(page.find("Fronts: model against experiment per camera frame"), std::string::npos);
+  EXPECT_NE(page.find("Depths at points"), std::string::npos);
+  std::ifstream in(compare + "/depth_points.csv");
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "instant,experiment time [s],model time [s],x [m],y [m],experiment depth [m],model depth [m],"

@@ -86,7 +86,7 @@ void add_lab_commands(CLI::App& app, LabCommands& l) {
   l.compare = l.lab->add_subcommand("compare", "Experiment against a simulation run: fronts (distance, overlap), "
                                                "sector speeds, depths at points");
   l.compare->add_option("run", m.run_dir, "Run directory (3D)")->required()->check(CLI::ExistingDirectory);
-  l.compare->add_option("-o,--output", m.output_dir, "Output folder")->required();
+  l.compare->add_option("-o,--output", m.output_dir, "Output folder (default RUN/lab-compare, which `damsph report` shows)");
   l.compare->add_option("--fronts", m.fronts, "fronts.csv of `damsph lab fronts`")->check(CLI::ExistingFile);
   l.compare->add_option("--depth", m.depth_dir, "Output folder of `damsph lab depth`")->check(CLI::ExistingDirectory);
   l.compare->add_option("--point", m.points, "x,y (m) where depths are compared, repeatable")->allow_extra_args(false);
@@ -117,7 +117,10 @@ int run_lab_commands(LabCommands& l) {
     return lab_fronts_job(l.fronts_options);
   }
   if (*l.depth) return lab_depth_job(l.depth_options);
-  if (*l.compare) return lab_compare_job(l.compare_options);
+  if (*l.compare) {
+    if (l.compare_options.output_dir.empty()) l.compare_options.output_dir = l.compare_options.run_dir + "/lab-compare";
+    return lab_compare_job(l.compare_options);
+  }
   if (*l.synthetic) {
     l.synthetic_options.setup.sixteen_bit = !l.eight_bit;
     return lab_synthetic_job(l.synthetic_options);
