@@ -46,7 +46,7 @@ GaugeRecorder::GaugeRecorder(const RunDirectory& dir, const std::vector<GaugeSpe
 }
 
 template <int D>
-void GaugeRecorder::record(Simulation<D>& sim, const std::vector<std::size_t>& due) {
+FluidSample fluid_sample(Simulation<D>& sim) {
   const ParticleArrays<D>& p = sim.particles();  // synchronised to the host here only
   const SolverSettings& s = sim.settings();
   FluidSample sample;
@@ -65,10 +65,18 @@ void GaugeRecorder::record(Simulation<D>& sim, const std::vector<std::size_t>& d
     sample.pressure.push_back(sim.pressure(p.density[i]));
     sample.id.push_back(p.id[i]);
   }
+  return sample;
+}
+
+template <int D>
+void GaugeRecorder::record(Simulation<D>& sim, const std::vector<std::size_t>& due) {
+  const FluidSample sample = fluid_sample(sim);
   const FluidProbe probe(sample);
   for (const std::size_t g : due) files_[g]->row(gauge_row(gauges_[g], probe));
 }
 
+template FluidSample fluid_sample<2>(Simulation<2>&);
+template FluidSample fluid_sample<3>(Simulation<3>&);
 template void GaugeRecorder::record<2>(Simulation<2>&, const std::vector<std::size_t>&);
 template void GaugeRecorder::record<3>(Simulation<3>&, const std::vector<std::size_t>&);
 

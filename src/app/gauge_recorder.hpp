@@ -9,6 +9,7 @@
 
 #include "io/csv_writer.hpp"
 #include "io/run_directory.hpp"
+#include "post/fluid_sample.hpp"
 #include "solver/simulation.hpp"
 
 namespace damsph {
@@ -29,6 +30,12 @@ class GaugeRecorder {
   std::vector<GaugeSpec> gauges_;
   std::vector<std::unique_ptr<CsvWriter>> files_;
 };
+
+/// The fluid particles of a run as the gauges read them (positions and
+/// velocities in 3D, the run's kernel, h, dp and fluid mass, the symmetry
+/// plane). Reads the particles on the host.
+template <int D>
+FluidSample fluid_sample(Simulation<D>& sim);
 
 /// Keeps the header and the rows of a CSV whose first column (a time) is at
 /// most `time`; rewrites the file atomically. A missing file is left missing.

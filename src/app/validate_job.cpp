@@ -21,6 +21,7 @@
 
 #include <fmt/format.h>
 
+#include "app/gauge_recorder.hpp"
 #include "app/jobs.hpp"
 #include "app/python_script.hpp"
 #include "case/case_reader.hpp"
@@ -456,23 +457,7 @@ HeightReading run_heights(const SuiteCase& c, const std::string& case_path, doub
   for (const double t : times) {
     if (t < c.window0 || t > c.window1) continue;
     while (sim.counters().time < t) sim.step();
-    const ParticleArrays<D>& p = sim.particles();
-    FluidSample sample;  // as the in-run gauges see the run (app/gauge_recorder.cpp)
-    sample.dimension = D;
-    sample.time = sim.counters().time;
-    sample.dp = settings.dp;
-    sample.h = settings.h;
-    sample.kernel = settings.kernel == 1 ? KernelType::CubicSpline : KernelType::WendlandC2;
-    sample.mass = sim.physics().mass_fluid;
-    sample.mirror_y0 = D == 3 && settings.symmetry;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] != ParticleKind::Fluid) continue;
-      sample.position.push_back(to_point3<D>(p.position[i], settings.plane_y));
-      sample.velocity.push_back(to_point3<D>(p.velocity[i], 0.0));
-      sample.density.push_back(p.density[i]);
-      sample.pressure.push_back(sim.pressure(p.density[i]));
-      sample.id.push_back(p.id[i]);
-    }
+    const FluidSample sample = fluid_sample(sim);  // as the in-run gauges see the run
     const FluidProbe probe(sample);
     for (std::size_t k = 0; k < gauges.size(); ++k) {
       const GaugeSpec& g = *gauges[k];
