@@ -39,11 +39,8 @@ std::size_t run_depth_maps(const DepthMapOptions& o, const std::function<void(co
   if (!(o.grid.cell > 0) || o.grid.nx <= 0 || o.grid.ny <= 0) throw std::runtime_error("lab depth: no grid");
   const Calibration calib = read_calibration(o.calibration);
   FrameSource source(o.frames, o.every);
-  std::string bg_name = o.background;
-  cv::Mat background;
-  if (!o.background.empty()) background = read_image(o.background);
-  else if (o.background_frame >= 0) background = source.frame(o.background_frame, &bg_name);
-  else throw std::runtime_error("lab depth: give a background image (--background) or frame (--background-frame)");
+  std::string bg_name;
+  const cv::Mat background = read_background(source, o.background, o.background_frame, "lab depth", bg_name);
   if (background.cols != calib.width || background.rows != calib.height)
     throw std::runtime_error(bg_name + ": background of " + size_text(background) + "; the calibration is for " +
                              std::to_string(calib.width) + " x " + std::to_string(calib.height) + " px");

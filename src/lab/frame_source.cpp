@@ -82,4 +82,12 @@ cv::Mat FrameSource::frame(int number, std::string* name) {
   return grey;
 }
 
+cv::Mat read_background(FrameSource& source, const std::string& background, int background_frame,
+                        const std::string& command, std::string& name) {
+  name = background;
+  if (!background.empty()) return read_image(background);
+  if (background_frame >= 0) return source.frame(background_frame, &name);
+  throw std::runtime_error(command + ": give a background image (--background) or frame (--background-frame)");
+}
+
 }  // namespace damsph::lab

@@ -37,4 +37,10 @@ class FrameSource {
   std::mutex mutex_;
 };
 
+/// The background image of `command` (for messages: "lab fronts"): the file
+/// `background` if given, else frame `background_frame` of source; `name`
+/// receives its name. Throws when neither is given.
+cv::Mat read_background(FrameSource& source, const std::string& background, int background_frame,
+                        const std::string& command, std::string& name);
+
 }  // namespace damsph::lab

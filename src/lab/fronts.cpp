@@ -24,11 +24,8 @@ namespace fs = std::filesystem;
 FrontsRun run_fronts(const FrontsOptions& o, const std::function<void(std::size_t, std::size_t)>& progress) {
   const Calibration calib = read_calibration(o.calibration);
   FrameSource source(o.frames, o.every);
-  std::string bg_name = o.background;
-  cv::Mat background;
-  if (!o.background.empty()) background = read_image(o.background);
-  else if (o.background_frame >= 0) background = source.frame(o.background_frame, &bg_name);
-  else throw std::runtime_error("lab fronts: give a background image (--background) or frame (--background-frame)");
+  std::string bg_name;
+  const cv::Mat background = read_background(source, o.background, o.background_frame, "lab fronts", bg_name);
   const std::vector<MaskPolygon> masks = o.masks.empty() ? std::vector<MaskPolygon>{} : read_masks(o.masks);
   const FrameNormaliser normaliser(calib, background, bg_name, masks, o.masks);
   const FrontExtractor extractor(calib, normaliser.visible(), o.settings);
