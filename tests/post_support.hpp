@@ -1,6 +1,7 @@
 // Shared by the tests of src/post/: synthetic snapshots with known answers.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "io/run_directory.hpp"
@@ -31,6 +32,35 @@ inline SnapshotData uniform_layer(double dp, double h, double x0, double y0, int
         s.kind.push_back(ParticleKind::Fluid);
       }
   return s;
+}
+
+/// Appends a fixed boundary particle at p.
+inline void add_boundary(SnapshotData& s, const Point3& p) {
+  s.position.push_back(p);
+  s.velocity.push_back({0, 0, 0});
+  s.density.push_back(1000);
+  s.pressure.push_back(0);
+  s.id.push_back(static_cast<std::uint32_t>(s.id.size()));
+  s.mk.push_back(0);
+  s.kind.push_back(ParticleKind::FixedBound);
+}
+
+/// A GenCase-like wall one particle thick in the plane x = xw: nodes dp
+/// apart in y on [y0, y1] and in z, `layers` layers from z = -dp/2 up,
+/// leaving out the opening |y| < gap/2 (a breach) if gap > 0. And the floor
+/// under everything: one layer at z = -dp/2 on [x0, x1] x [y0, y1].
+inline void add_wall_and_floor(SnapshotData& s, double dp, double xw, double y0, double y1, int layers,
+                               double gap, double x0, double x1) {
+  const int ny = static_cast<int>(std::lround((y1 - y0) / dp));
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      const double y = y0 + j * dp;
+      if (gap > 0 && std::abs(y) < gap / 2) continue;
+      add_boundary(s, {xw, y, (k - 0.5) * dp});
+    }
+  const int nx = static_cast<int>(std::lround((x1 - x0) / dp));
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) add_boundary(s, {x0 + i * dp, y0 + j * dp, -0.5 * dp});
 }
 
 /// Writes `snapshot` as snapshot `index` of the run folder `dir` at `time`,

@@ -131,6 +131,48 @@ TEST_F(CliMaps, HazardTableAndPrototypeGeoTiff) {
   EXPECT_FALSE(fs::exists(out + "/hazard_resba_loss.png"));
 }
 
+// A reservoir 3 particles deep against a wall one particle thick at
+// x = 0.005 m, on a floor, nothing downstream: every map of `damsph hazard`
+// and `damsph depth` (envelopes, arrival times, profiles) leaves the far side
+// of the wall dry, as test_post_wall_occlusion.cpp shows for the sums.
+TEST_F(CliMaps, MapsLeaveTheFarSideOfAWallDry) {
+  const RunDirectory dir = RunDirectory::create(path("walled"), false);
+  const double dp = 0.01;
+  for (int k = 0; k < 2; ++k) {
+    SnapshotData s = testing::uniform_layer(dp, 1.5 * dp, -0.2, -0.1, 20, 20, 3, 0, 1000, {0.5, 0, 0});
+    testing::add_wall_and_floor(s, dp, 0.5 * dp, -0.15, 0.15, 6, 0, -0.25, 0.2);
+    testing::write_run_snapshot(dir, k, 0.1 * k, s);
+  }
+  const std::string g = " --grid -0.24,-0.12,0.1,0.12,0.005";
+  ASSERT_EQ(run_damsph("hazard " + path("walled") + g + " --scale 30 --no-plots").exit_code, 0);
+  ASSERT_EQ(run_damsph("depth " + path("walled") + g + " --line -0.1,0,0.1,0,0.0075,0.005").exit_code, 0);
+  const Csv env = read_csv(path("walled") + "/hazard/hazard_envelope.csv");
+  int far = 0, near = 0;
+  for (const auto& row : env.rows) {
+    const double x = std::stod(row[0]), y = std::stod(row[1]), depth = std::stod(row[2]);
+    if (x > 0.005) {
+      ++far;
+      EXPECT_EQ(depth, 0.0) << x << " " << y;
+    } else if (x < -0.035 && x > -0.165 && std::abs(y) < 0.065) {
+      ++near;  // the reservoir beyond 2h of its edges: 3 dp, to the lattice sum's 1 %
+      EXPECT_NEAR(depth, 0.03, 0.0003) << x << " " << y;
+    }
+  }
+  EXPECT_GT(far, 500);
+  EXPECT_GT(near, 500);
+  const Csv depth_env = read_csv(path("walled") + "/depth/envelope.csv");
+  for (const auto& row : depth_env.rows)
+    if (std::stod(row[0]) > 0.005) EXPECT_EQ(std::stod(row[5]), -9999) << "arrival at x = " << row[0];
+  const Csv line = read_csv(path("walled") + "/depth/profiles/line_1.csv");
+  int beyond = 0;
+  for (const auto& row : line.rows)
+    if (std::stod(row[2]) > 0.005) {
+      ++beyond;
+      EXPECT_EQ(std::stod(row[4]), 0.0) << "profile at x = " << row[2];
+    }
+  EXPECT_GT(beyond, 10);
+}
+
 TEST_F(CliMaps, HazardDrawsPngMapsWhenPythonIsThere) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   const auto r = run_damsph("hazard " + path("run") + grid + " --scale 30 -o " + path("h"));

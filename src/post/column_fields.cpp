@@ -10,6 +10,12 @@
 
 namespace damsph {
 
+namespace {
+// A particle that would keep less than this fraction of its disc is left
+// unhidden rather than have its volume multiplied by more than 100.
+constexpr double kMinVisible = 0.01;
+}  // namespace
+
 double ColumnValue::speed() const { return std::hypot(velocity_x, velocity_y); }
 
 ColumnSampler::ColumnSampler(const SnapshotData& snapshot, const RunConstants& run,
@@ -28,8 +34,12 @@ ColumnSampler::ColumnSampler(const SnapshotData& snapshot, const RunConstants& r
   // The fluid particles that count, projected on the plane.
   std::vector<Vec<2>> xy;
   std::vector<std::size_t> source;
+  std::vector<Point3> boundary;
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (particles.kind[i] != ParticleKind::Fluid) continue;
+    if (particles.kind[i] != ParticleKind::Fluid) {
+      if (options.walls_hide) boundary.push_back(particles.position[i]);
+      continue;
+    }
     const double z = particles.position[i][2];
     if (z < options.z_min || z > options.z_max) continue;
     const double x = particles.position[i][0], y = particles.position[i][1];
@@ -60,9 +70,46 @@ ColumnSampler::ColumnSampler(const SnapshotData& snapshot, const RunConstants& r
     ux_[k] = particles.velocity[i][0];
     uy_[k] = particles.velocity[i][1];
   }
+
+  // Walls: who may hide what, and each partly hidden particle's volume
+  // spread over what it reaches.
+  weight_ = volume_;
+  walls_ = WallOcclusion(boundary, run.dp, support);
+  if (walls_.empty()) return;
+  const std::size_t n = xy_.size();
+  std::vector<std::vector<Vec<2>>> near(n);
+  hides_.assign(n, 0);
+  std::vector<char> hidden(n, 0), unhidden(n, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k) {
+    const Point3& p = particles.position[source[order[k]]];
+    walls_.blockers(p, near[k]);
+    if (near[k].empty()) continue;
+    const double f = walls_.visible_fraction(xy_[k], kernel_, support, near[k].data(), near[k].size());
+    if (f < kMinVisible) {  // inside a wall: hiding it would lose its water
+      near[k].clear();
+      unhidden[k] = 1;
+      continue;
+    }
+    hides_[k] = 1;
+    weight_[k] = volume_[k] / f;
+    hidden[k] = f < 1;
+  }
+  blocker_begin_.assign(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    blocker_begin_[k + 1] = blocker_begin_[k] + static_cast<std::uint32_t>(near[k].size());
+    partly_hidden_ += hidden[k];
+    left_unhidden_ += unhidden[k];
+  }
+  blockers_.reserve(blocker_begin_[n]);
+  for (std::size_t k = 0; k < n; ++k) blockers_.insert(blockers_.end(), near[k].begin(), near[k].end());
 }
 
 ColumnValue ColumnSampler::at(double x, double y) const {
+  return sample(x, y, weight_.data(), hides_.empty() ? nullptr : hides_.data());
+}
+
+ColumnValue ColumnSampler::sample(double x, double y, const double* weight, const char* hides) const {
   ColumnValue v;
   if (xy_.empty()) return v;
   const Vec<2> p{{x, y}};
@@ -73,7 +120,11 @@ ColumnValue ColumnSampler::at(double x, double y) const {
     const double dx = x - xy_[j][0], dy = y - xy_[j][1];
     const double r2 = dx * dx + dy * dy;
     if (r2 >= support2_) return;
-    const double w = volume_[j] * kernel_.value(std::sqrt(r2));
+    if (hides && hides[j]) {
+      const std::uint32_t b = blocker_begin_[j], e = blocker_begin_[j + 1];
+      if (walls_.blocked(xy_[j], p, blockers_.data() + b, e - b)) return;
+    }
+    const double w = weight[j] * kernel_.value(std::sqrt(r2));
     d += w;
     qx += w * ux_[j];
     qy += w * uy_[j];
@@ -86,6 +137,25 @@ ColumnValue ColumnSampler::at(double x, double y) const {
   return v;
 }
 
+void ColumnSampler::grid_weights(const GridSpec& grid, std::vector<double>& weight,
+                                 std::vector<char>& hides) const {
+  weight = volume_;
+  hides = hides_;
+  if (hides_.empty()) return;
+  const double support = std::sqrt(support2_);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(xy_.size()); ++k) {
+    if (!hides_[k]) continue;
+    const std::uint32_t b = blocker_begin_[k], e = blocker_begin_[k + 1];
+    const double f = walls_.grid_visible_fraction(xy_[k], kernel_, support, blockers_.data() + b, e - b, grid);
+    if (f < kMinVisible) {  // the grid's points it reaches are (nearly) all hidden
+      hides[k] = 0;
+      continue;
+    }
+    weight[k] = volume_[k] / f;
+  }
+}
+
 ColumnFields column_fields(const SnapshotData& snapshot, const RunConstants& run,
                            const GridSpec& grid, const ColumnOptions& options) {
   return column_fields(ColumnSampler(snapshot, run, options), grid);
@@ -94,10 +164,16 @@ ColumnFields column_fields(const SnapshotData& snapshot, const RunConstants& run
 ColumnFields column_fields(const ColumnSampler& sampler, const GridSpec& grid) {
   ColumnFields f{Raster(grid), Raster(grid), Raster(grid), Raster(grid), Raster(grid)};
   if (sampler.empty()) return f;
+  // The hidden parts of the particles' discs are taken on the grid's own
+  // points, so the grid's sum keeps each particle's volume as without walls.
+  std::vector<double> weight;
+  std::vector<char> hides;
+  sampler.grid_weights(grid, weight, hides);
+  const char* hide = hides.empty() ? nullptr : hides.data();
 #pragma omp parallel for schedule(dynamic, 4)
   for (int iy = 0; iy < grid.ny; ++iy) {
     for (int ix = 0; ix < grid.nx; ++ix) {
-      const ColumnValue v = sampler.at(grid.centre_x(ix), grid.centre_y(iy));
+      const ColumnValue v = sampler.sample(grid.centre_x(ix), grid.centre_y(iy), weight.data(), hide);
       f.depth.at(ix, iy) = v.depth;
       f.velocity_x.at(ix, iy) = v.velocity_x;
       f.velocity_y.at(ix, iy) = v.velocity_y;

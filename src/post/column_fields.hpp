@@ -13,6 +13,12 @@
 // reservoir's floor) the same way. W2 is the Wendland C2 kernel in 2D
 // (Wendland 1995), whatever kernel the run used: it is a smoothing of the
 // maps, of width 2 h2. See docs/theory.md.
+//
+// Walls: a particle counts only at the points it reaches without passing
+// through boundary particles (post/wall_occlusion), and spreads its volume
+// over the part of its disc it reaches, so the water behind a wall does not
+// show on the wall's dry side and the maps keep the water's volume. A point
+// with no fluid particle within 2 h2 that reaches it is dry (depth 0).
 #pragma once
 
 #include <cstdint>
@@ -22,6 +28,7 @@
 #include "neighbors/cell_grid.hpp"
 #include "physics/kernels.hpp"
 #include "post/raster.hpp"
+#include "post/wall_occlusion.hpp"
 #include "post/snapshot_series.hpp"
 
 namespace damsph {
@@ -35,6 +42,9 @@ struct ColumnOptions {
   /// count (m): the water behind a wall outside the map (a reservoir) would
   /// otherwise reach 2 h2 into it through the kernel. By default all.
   double x_min = -1e300, x_max = 1e300, y_min = -1e300, y_max = 1e300;
+  /// Walls hide water (see above). Off: the kernel reaches through walls,
+  /// as maps did before (for comparisons only).
+  bool walls_hide = true;
 };
 
 struct ColumnFields {
@@ -63,6 +73,19 @@ class ColumnSampler {
                 const ColumnOptions& options = {});
   ColumnValue at(double x, double y) const;
   bool empty() const { return xy_.empty(); }
+  /// Fluid particles whose disc a wall hides in part (their volume spread
+  /// over the rest), and those left unhidden because a wall would hide
+  /// nearly all of it (visible fraction under 1 %: a particle inside a wall).
+  std::size_t partly_hidden() const { return partly_hidden_; }
+  std::size_t left_unhidden() const { return left_unhidden_; }
+
+  /// The sum at (x, y) with the particles' weights `weight` (volume over
+  /// visible fraction) and, where hides[k] (null: nowhere), their blockers.
+  ColumnValue sample(double x, double y, const double* weight, const char* hides) const;
+  /// The weights for sampling at `grid`'s cell centres: each hidden
+  /// particle's visible fraction measured on the grid's own points, so that
+  /// the grid's sum keeps its volume (see column_fields).
+  void grid_weights(const GridSpec& grid, std::vector<double>& weight, std::vector<char>& hides) const;
 
  private:
   WendlandC2<2> kernel_{};
@@ -71,6 +94,15 @@ class ColumnSampler {
   CellGrid<2> cells_;
   std::vector<Vec<2>> xy_;  // sorted by cell
   std::vector<double> volume_, ux_, uy_;
+  std::vector<double> weight_;  // volume / visible fraction (polar rule), for at()
+  std::vector<char> hides_;     // walls may hide points from it (empty: no walls)
+  WallOcclusion walls_;
+  // Per sorted particle k, the boundary positions that can hide points from
+  // it: blockers_[blocker_begin_[k] .. blocker_begin_[k + 1]) (empty when no
+  // wall is near, or without walls).
+  std::vector<std::uint32_t> blocker_begin_;
+  std::vector<Vec<2>> blockers_;
+  std::size_t partly_hidden_ = 0, left_unhidden_ = 0;
 };
 
 /// The fields at the centres of `grid`'s cells. std::invalid_argument if the
