@@ -103,6 +103,7 @@ file(GLOB_RECURSE DAMSPH_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/src/case/*.cpp
   ${CMAKE_SOURCE_DIR}/src/io/*.cpp
   ${CMAKE_SOURCE_DIR}/src/post/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/parallel/*.cpp
   ${CMAKE_SOURCE_DIR}/src/lab/*.cpp
   ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 if(NOT DAMSPH_HAVE_CUDA)

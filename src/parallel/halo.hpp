@@ -1,0 +1,34 @@
+// What one rank sends to the others (docs/parallel.md): the copies of its
+// particles that their neighbour searches need (halos), and the particles
+// that have moved into another rank's box (migration). Pure selection on
+// positions and a decomposition; the transport is parallel/mpi_exchange.
+//
+// A rank's particles all lie in its box (they migrate before every
+// evaluation of the rates), and the neighbour search finds every neighbour
+// of a particle in the cells within `reach` of its cell. So the particles a
+// rank s needs are those of the cells within `reach` cells of s's box: the
+// gather loop of s then visits, for each of its particles, the same
+// neighbours as one process would.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "parallel/decomposition.hpp"
+
+namespace damsph {
+
+/// sends[s] = the indices (ascending) among position[0 .. count) that rank s
+/// needs as halo: in a cell within `reach` cells of s's box (s != rank).
+template <int D>
+std::vector<std::vector<std::uint32_t>> halo_sends(const Decomposition<D>& d, int rank,
+                                                   const Vec<D>* position, std::size_t count);
+
+/// moves[s] = the indices (ascending) among position[0 .. count) whose cell
+/// is in s's box, for every s != rank: the particles rank `rank` must hand
+/// over.
+template <int D>
+std::vector<std::vector<std::uint32_t>> migration_sends(const Decomposition<D>& d, int rank,
+                                                        const Vec<D>* position, std::size_t count);
+
+}  // namespace damsph

@@ -1,0 +1,220 @@
+// The domain decomposition of a parallel run (src/parallel/decomposition,
+// halo): boxes that cover the grid once, balanced by particle count as well
+// as whole cells allow, and halos that hold every neighbour a rank's
+// particles have (brute force over all pairs).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "parallel/decomposition.hpp"
+#include "parallel/halo.hpp"
+
+namespace damsph {
+namespace {
+
+// A dam break's particles: a dense reservoir on the left, a thin sheet on
+// the plain, air above (the grid spans it).
+template <int D>
+std::vector<Vec<D>> dam_break_cloud(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<D>> p(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool reservoir = u(rng) < 0.8;
+    p[i][0] = reservoir ? 0.4 * u(rng) : 0.4 + 1.6 * u(rng);
+    p[i][1] = D == 2 ? (reservoir ? 0.4 * u(rng) : 0.03 * u(rng)) : u(rng);
+    if constexpr (D == 3) p[i][2] = reservoir ? 0.4 * u(rng) : 0.03 * u(rng);
+  }
+  return p;
+}
+
+template <int D>
+CellGridShape<D> grid_for(double support, int reach) {
+  Vec<D> lo, hi;
+  for (int a = 0; a < D; ++a) {
+    lo[a] = 0;
+    hi[a] = a == 0 ? 2.0 : 1.0;
+  }
+  return make_grid_shape<D>(lo, hi, support, reach);
+}
+
+template <int D>
+std::vector<std::int64_t> owned_counts(const Decomposition<D>& d, const std::vector<Vec<D>>& p) {
+  std::vector<std::int64_t> n(static_cast<std::size_t>(d.ranks()), 0);
+  for (const Vec<D>& x : p) ++n[static_cast<std::size_t>(d.owner_of(x))];
+  return n;
+}
+
+template <int D>
+void check_cover_and_balance(int ranks) {
+  const CellGridShape<D> shape = grid_for<D>(0.1, 1);
+  const std::vector<Vec<D>> p = dam_break_cloud<D>(D == 2 ? 20000 : 40000, 3);
+  const Decomposition<D> d = bisect<D>(shape, ranks, local_axis_counts<D>(shape, p));
+  ASSERT_EQ(d.ranks(), ranks);
+  // Every cell in exactly one box.
+  std::int64_t cells = 0;
+  for (const CellBox<D>& b : d.boxes) cells += b.cells();
+  EXPECT_EQ(cells, shape.cell_count());
+  int c[D] = {};
+  for (std::int64_t k = 0; k < shape.cell_count(); ++k) {
+    std::int64_t rest = k;
+    for (int a = 0; a < D; ++a) {
+      c[a] = static_cast<int>(rest % shape.dims[a]);
+      rest /= shape.dims[a];
+    }
+    int holders = 0;
+    for (const CellBox<D>& b : d.boxes) holders += b.contains(c);
+    ASSERT_EQ(holders, 1) << "cell " << k << " with " << ranks << " ranks";
+  }
+  // Balance. A cut misses its target by at most half the particles of one
+  // layer of cells across the box it cuts, and a rank's box comes from
+  // ceil(log2 ranks) cuts: the bound below is that sum with the densest
+  // layer of the whole grid (cells of 0.1 m: 20 layers along x, 10 along y
+  // and z).
+  std::int64_t densest_layer = 0;
+  for (int a = 0; a < D; ++a) {
+    CellBox<D> all;
+    for (int b = 0; b < D; ++b) all.lo[b] = 0, all.hi[b] = shape.dims[b];
+    const auto h = local_axis_counts<D>(shape, p)(all, a);
+    densest_layer = std::max(densest_layer, *std::max_element(h.begin(), h.end()));
+  }
+  const LoadBalance lb = load_balance(owned_counts(d, p));
+  const double mean = static_cast<double>(p.size()) / ranks;
+  const int levels = static_cast<int>(std::ceil(std::log2(ranks)));
+  EXPECT_LE(lb.imbalance, levels * 0.5 * static_cast<double>(densest_layer) / mean + 1e-12)
+      << lb.describe();
+  // The same counts give the same boxes (every rank computes them).
+  const Decomposition<D> again = bisect<D>(shape, ranks, local_axis_counts<D>(shape, p));
+  for (int r = 0; r < ranks; ++r)
+    for (int a = 0; a < D; ++a) {
+      EXPECT_EQ(again.boxes[static_cast<std::size_t>(r)].lo[a], d.boxes[static_cast<std::size_t>(r)].lo[a]);
+      EXPECT_EQ(again.boxes[static_cast<std::size_t>(r)].hi[a], d.boxes[static_cast<std::size_t>(r)].hi[a]);
+    }
+}
+
+TEST(ParallelDecomposition, BoxesCoverTheGridOnceAndBalanceTheParticles2D) {
+  for (int ranks = 1; ranks <= 9; ++ranks) check_cover_and_balance<2>(ranks);
+}
+
+TEST(ParallelDecomposition, BoxesCoverTheGridOnceAndBalanceTheParticles3D) {
+  for (int ranks : {1, 2, 3, 4, 7, 8}) check_cover_and_balance<3>(ranks);
+}
+
+TEST(ParallelDecomposition, TwoRanksSplitAUniformCloudInHalves) {
+  // 10,000 particles uniform on [0, 2) x [0, 1): the cut along x (20 cells
+  // of 0.1 m) at x = 1 leaves 5,000 +- the sampling noise on each side, and
+  // the chosen cut is the best cell boundary (checked by trying all).
+  const CellGridShape<2> shape = grid_for<2>(0.1, 1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<2>> p(10000);
+  for (Vec<2>& x : p) x = Vec<2>{{2 * u(rng), u(rng)}};
+  const Decomposition<2> d = bisect<2>(shape, 2, local_axis_counts<2>(shape, p));
+  EXPECT_EQ(d.boxes[0].lo[1], 0);
+  EXPECT_EQ(d.boxes[0].hi[1], shape.dims[1]);  // cut along x, the longer side
+  const int cut = d.boxes[0].hi[0];
+  auto left_of = [&](int k) {
+    return std::count_if(p.begin(), p.end(), [&](const Vec<2>& x) { return shape.coordinate(x[0], 0) < k; });
+  };
+  for (int k = 1; k < shape.dims[0]; ++k)
+    EXPECT_LE(std::abs(left_of(cut) - 5000), std::abs(left_of(k) - 5000)) << "cut " << cut << " vs " << k;
+}
+
+TEST(ParallelDecomposition, MoreRanksThanOccupiedCellsLeavesSomeEmpty) {
+  // All particles in one cell: one rank owns it, the boxes still cover the grid.
+  const CellGridShape<2> shape = grid_for<2>(0.5, 1);
+  const std::vector<Vec<2>> p(100, Vec<2>{{0.1, 0.1}});
+  const Decomposition<2> d = bisect<2>(shape, 4, local_axis_counts<2>(shape, p));
+  const auto n = owned_counts(d, p);
+  EXPECT_EQ(*std::max_element(n.begin(), n.end()), 100);
+  std::int64_t cells = 0;
+  for (const CellBox<2>& b : d.boxes) cells += b.cells();
+  EXPECT_EQ(cells, shape.cell_count());
+}
+
+template <int D>
+void check_halos(int ranks, int reach) {
+  const double support = 0.1;
+  const CellGridShape<D> shape = grid_for<D>(support, reach);
+  const std::vector<Vec<D>> p = dam_break_cloud<D>(D == 2 ? 3000 : 4000, 9);
+  const Decomposition<D> d = bisect<D>(shape, ranks, local_axis_counts<D>(shape, p));
+  // Each rank's own particles, and what the others send it.
+  std::vector<std::vector<std::uint32_t>> own(static_cast<std::size_t>(ranks));
+  for (std::uint32_t i = 0; i < p.size(); ++i) own[static_cast<std::size_t>(d.owner_of(p[i]))].push_back(i);
+  std::vector<std::set<std::uint32_t>> halo(static_cast<std::size_t>(ranks));
+  for (int r = 0; r < ranks; ++r) {
+    std::vector<Vec<D>> mine;
+    for (std::uint32_t i : own[static_cast<std::size_t>(r)]) mine.push_back(p[i]);
+    const auto sends = halo_sends<D>(d, r, mine.data(), mine.size());
+    EXPECT_TRUE(sends[static_cast<std::size_t>(r)].empty());
+    for (int s = 0; s < ranks; ++s)
+      for (std::uint32_t k : sends[static_cast<std::size_t>(s)])
+        halo[static_cast<std::size_t>(s)].insert(own[static_cast<std::size_t>(r)][k]);
+  }
+  // Brute force: every particle within the support of one of s's particles
+  // is s's own or in its halo.
+  std::size_t pairs = 0;
+  for (int s = 0; s < ranks; ++s) {
+    std::set<std::uint32_t> mine(own[static_cast<std::size_t>(s)].begin(), own[static_cast<std::size_t>(s)].end());
+    for (std::uint32_t i : own[static_cast<std::size_t>(s)])
+      for (std::uint32_t j = 0; j < p.size(); ++j) {
+        double r2 = 0;
+        for (int a = 0; a < D; ++a) r2 += (p[i][a] - p[j][a]) * (p[i][a] - p[j][a]);
+        if (r2 >= support * support || mine.count(j)) continue;
+        ++pairs;
+        ASSERT_TRUE(halo[static_cast<std::size_t>(s)].count(j))
+            << "rank " << s << " lacks neighbour " << j << " of its particle " << i;
+      }
+  }
+  if (ranks > 1) {
+    EXPECT_GT(pairs, 100u);  // the test saw neighbours across boxes
+  }
+}
+
+TEST(ParallelHalo, EveryNeighbourAcrossABoxIsInTheHalo) {
+  for (int reach : {1, 2})
+    for (int ranks : {1, 2, 3, 5}) {
+      check_halos<2>(ranks, reach);
+      check_halos<3>(ranks, reach);
+    }
+}
+
+TEST(ParallelHalo, MigrationHandsOverExactlyTheParticlesThatLeftTheBox) {
+  const CellGridShape<2> shape = grid_for<2>(0.1, 1);
+  std::vector<Vec<2>> p = dam_break_cloud<2>(4000, 2);
+  const Decomposition<2> d = bisect<2>(shape, 3, local_axis_counts<2>(shape, p));
+  std::vector<Vec<2>> mine;
+  for (const Vec<2>& x : p)
+    if (d.owner_of(x) == 1) mine.push_back(x);
+  std::vector<int> before(mine.size());
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.09, 0.09);
+  for (Vec<2>& x : mine) x[0] += u(rng), x[1] += u(rng);
+  const auto moves = migration_sends<2>(d, 1, mine.data(), mine.size());
+  EXPECT_TRUE(moves[1].empty());
+  std::size_t moved = 0;
+  for (int s = 0; s < 3; ++s)
+    for (std::uint32_t k : moves[static_cast<std::size_t>(s)]) {
+      EXPECT_EQ(d.owner_of(mine[k]), s);
+      ++moved;
+    }
+  std::size_t left = 0;
+  for (const Vec<2>& x : mine) left += d.owner_of(x) != 1;
+  EXPECT_EQ(moved, left);
+  EXPECT_GT(moved, 10u);
+}
+
+TEST(ParallelLoadBalance, ImbalanceIsTheLargestLoadOverTheMean) {
+  const LoadBalance b = load_balance({1200, 800});
+  EXPECT_DOUBLE_EQ(b.imbalance, 0.2);
+  EXPECT_TRUE(b.needs_rebalance(0.1));
+  EXPECT_FALSE(b.needs_rebalance(0.25));
+  EXPECT_EQ(b.describe(), "rank 0: 1200, rank 1: 800 (max / mean - 1 = 20.0 %)");
+  EXPECT_FALSE(load_balance({5, 5, 5}).needs_rebalance(0.0));
+}
+
+}  // namespace
+}  // namespace damsph
