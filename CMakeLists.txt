@@ -127,6 +127,16 @@ target_include_directories(damsph_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BI
   ${HDF5_INCLUDE_DIRS})
 target_link_libraries(damsph_core PUBLIC damsph_options OpenMP::OpenMP_CXX pugixml::pugixml
   fmt::fmt ${HDF5_C_LIBRARIES} Threads::Threads)
+# MPI (Debian: libopenmpi-dev, openmpi-bin): one run over several processes
+# (src/parallel, docs/parallel.md). Without it damsph builds and runs in one
+# process, and src/parallel/mpi_context.cpp is a world of one rank.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(damsph_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(damsph_core PUBLIC DAMSPH_HAVE_MPI=1)
+else()
+  message(STATUS "damsph: MPI not found (Debian: libopenmpi-dev): building without parallel runs")
+endif()
 
 if(DAMSPH_HAVE_CUDA)
   # One translation unit: the loop drivers, cell sort (cub) and device memory
@@ -187,6 +197,21 @@ if(DAMSPH_BUILD_TESTS)
   # The quick subset of the validation suite (validation/suite.xml: the coarse
   # collapses, Ritter and Stoker, DBC against mDBC; about 50 s on 2 cores);
   # `damsph validate --all` runs the rest.
+  # The parallel layer under mpirun with 1 to 4 ranks (--oversubscribe: the
+  # CI machine has 2 cores). CI runs as root, which OpenMPI refuses unless
+  # told otherwise: the variables are set for these tests only.
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    file(GLOB DAMSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/mpi/*.cpp)
+    add_executable(damsph_mpi_tests ${DAMSPH_MPI_TEST_SOURCES})
+    target_link_libraries(damsph_mpi_tests PRIVATE damsph_core GTest::gtest)
+    foreach(ranks 1 2 3 4)
+      add_test(NAME Mpi.ParallelDomain.Ranks${ranks}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                       $<TARGET_FILE:damsph_mpi_tests>)
+      set_tests_properties(Mpi.ParallelDomain.Ranks${ranks} PROPERTIES TIMEOUT 120 ENVIRONMENT
+        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+    endforeach()
+  endif()
   add_test(NAME Validate.QuickSuite COMMAND damsph validate --no-plot -o ${CMAKE_BINARY_DIR}/validate-quick)
   set_tests_properties(Validate.QuickSuite PROPERTIES TIMEOUT 600)
 endif()

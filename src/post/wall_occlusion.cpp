@@ -145,7 +145,7 @@ double WallOcclusion::grid_visible_fraction(const Vec<2>& from, const WendlandC2
   double all = 0, seen = 0;
   for (long j = j0; j <= j1; ++j)
     for (long i = i0; i <= i1; ++i) {
-      const Vec<2> to{{grid.x0 + (i + 0.5) * c, grid.y0 + (j + 0.5) * c}};
+      const Vec<2> to{{grid.x0 + (static_cast<double>(i) + 0.5) * c, grid.y0 + (static_cast<double>(j) + 0.5) * c}};
       const double dx = to[0] - from[0], dy = to[1] - from[1];
       const double r2 = dx * dx + dy * dy;
       if (r2 >= s2) continue;

@@ -1,0 +1,69 @@
+// One rank's share of a parallel run (docs/parallel.md): the decomposition,
+// and the moves of particles it implies, on a rank's ParticleArrays. Layer
+// 4½ of DESIGN.md: the solver calls it between its steps; physics and
+// backends know nothing of it.
+//
+// The arrays hold the rank's own particles first, then (between
+// attach_halos and detach_halos) the halo copies the neighbour search needs.
+// Every public call is collective: all ranks call it, in the same order.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "backends/particle_arrays.hpp"
+#include "parallel/decomposition.hpp"
+#include "parallel/mpi_context.hpp"
+
+namespace damsph {
+
+struct ExchangeReport {
+  std::int64_t particles = 0;  // sent by this rank
+  std::int64_t bytes = 0;      // sent by this rank
+};
+
+template <int D>
+class ParallelDomain {
+ public:
+  /// `shape`: the solver's cell grid (the same on every rank).
+  ParallelDomain(const MpiContext& mpi, const CellGridShape<D>& shape, double rebalance_threshold = 0.10);
+
+  /// The case is read on rank 0: p holds every particle there and none
+  /// elsewhere. Decomposes by the global counts and hands each particle to
+  /// its owner.
+  void distribute(ParticleArrays<D>& p);
+  /// Hands the particles that have left this rank's box to their owners
+  /// and appends those that arrive (p holds own particles only).
+  ExchangeReport migrate(ParticleArrays<D>& p);
+  /// If the largest rank's count exceeds the mean by more than the
+  /// threshold: a new decomposition from the present counts, and the
+  /// migration it implies. Returns the log line ("" when nothing changed).
+  std::string rebalance_if_needed(ParticleArrays<D>& p, double time, std::int64_t step);
+  /// Appends to p the copies of the other ranks' particles in the cells
+  /// within `reach` of this rank's box; p's first own() particles stay
+  /// its own.
+  ExchangeReport attach_halos(ParticleArrays<D>& p);
+  /// Drops the halo copies.
+  void detach_halos(ParticleArrays<D>& p) const;
+  /// Rank 0 gets every rank's own particles, ordered by id (the order does
+  /// not depend on the number of ranks); the others get empty arrays.
+  ParticleArrays<D> gather(ParticleArrays<D>& p) const;
+
+  std::size_t own() const { return own_; }
+  const Decomposition<D>& decomposition() const { return decomposition_; }
+  const MpiContext& mpi() const { return mpi_; }
+  LoadBalance load() const;
+
+ private:
+  void decompose(const ParticleArrays<D>& p);
+  ExchangeReport send_and_keep(ParticleArrays<D>& p, const std::vector<std::vector<std::uint32_t>>& moves);
+
+  const MpiContext& mpi_;
+  CellGridShape<D> shape_;
+  double threshold_;
+  Decomposition<D> decomposition_;
+  std::size_t own_ = 0;
+};
+
+}  // namespace damsph

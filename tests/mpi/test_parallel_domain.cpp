@@ -1,0 +1,184 @@
+// src/parallel under mpirun (ctest runs it with 1, 2, 3 and 4 ranks): the
+// case's particles distributed from rank 0, halos that hold exactly the
+// other ranks' particles of the cells next to a box (brute force, field by
+// field), migration and rebalancing that lose and duplicate nothing, and
+// the gather for output. Every rank builds the same global set from one
+// seed, so each can check its share against the whole.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <random>
+#include <set>
+
+#include "parallel/domain.hpp"
+#include "parallel/halo.hpp"
+
+namespace damsph {
+namespace {
+
+MpiContext* world = nullptr;
+
+constexpr double kSupport = 0.1;
+
+// A 3D dam break's particles, ids 0 .. n-1: a dense reservoir, a sheet on
+// the plain, a floor of boundary particles.
+ParticleArrays<3> global_particles(std::size_t n) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0, 1);
+  ParticleArrays<3> p;
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double kind = u(rng);
+    Vec<3> x;
+    if (kind < 0.6)
+      x = Vec<3>{{0.4 * u(rng), u(rng), 0.4 * u(rng)}};
+    else if (kind < 0.8)
+      x = Vec<3>{{0.4 + 1.6 * u(rng), u(rng), 0.03 * u(rng)}};
+    else
+      x = Vec<3>{{2.0 * u(rng), u(rng), 0.0}};
+    p.position[i] = x;
+    p.velocity[i] = Vec<3>{{u(rng), u(rng) - 0.5, 0}};
+    p.density[i] = 1000 + u(rng);
+    p.velocity_old[i] = p.velocity[i];
+    p.density_old[i] = p.density[i];
+    p.id[i] = static_cast<std::uint32_t>(i);
+    p.mk[i] = kind < 0.8 ? 1 : 0;
+    p.kind[i] = kind < 0.8 ? ParticleKind::Fluid : ParticleKind::FixedBound;
+  }
+  return p;
+}
+
+CellGridShape<3> grid(int reach) {
+  return make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{2.0, 1.0, 0.5}}, kSupport, reach);
+}
+
+// This rank's part of the case: all of it on rank 0, nothing elsewhere.
+ParticleArrays<3> case_on_rank0(const ParticleArrays<3>& all) {
+  if (world->rank() == 0) return all;
+  ParticleArrays<3> none;
+  none.resize(0);
+  return none;
+}
+
+bool same_state(const ParticleArrays<3>& a, std::size_t i, const ParticleArrays<3>& b, std::size_t j) {
+  return std::memcmp(&a.position[i], &b.position[j], sizeof(Vec<3>)) == 0 &&
+         std::memcmp(&a.velocity[i], &b.velocity[j], sizeof(Vec<3>)) == 0 && a.density[i] == b.density[j] &&
+         a.density_old[i] == b.density_old[j] && a.id[i] == b.id[j] && a.mk[i] == b.mk[j] && a.kind[i] == b.kind[j];
+}
+
+TEST(MpiParallelDomain, DistributesTheCaseFromRankZeroOnce) {
+  const ParticleArrays<3> all = global_particles(20000);
+  ParticleArrays<3> p = case_on_rank0(all);
+  ParallelDomain<3> domain(*world, grid(2));
+  domain.distribute(p);
+  EXPECT_EQ(domain.own(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(domain.decomposition().owner_of(p.position[i]), world->rank());
+    EXPECT_TRUE(same_state(p, i, all, p.id[i]));
+  }
+  EXPECT_EQ(world->sum(static_cast<std::int64_t>(p.size())), 20000);
+  std::int64_t id_sum = 0;
+  for (std::uint32_t id : p.id) id_sum += id;
+  EXPECT_EQ(world->sum(id_sum), std::int64_t{20000} * 19999 / 2);  // each id once
+  // Balanced as the decomposition's own test bounds it (about 10 % here).
+  EXPECT_LT(domain.load().imbalance, 0.15) << domain.load().describe();
+}
+
+TEST(MpiParallelDomain, HalosAreTheOtherRanksParticlesNextToTheBox) {
+  for (int reach : {1, 2}) {
+    const ParticleArrays<3> all = global_particles(12000);
+    ParticleArrays<3> p = case_on_rank0(all);
+    ParallelDomain<3> domain(*world, grid(reach));
+    domain.distribute(p);
+    const std::size_t own = p.size();
+    const ExchangeReport sent = domain.attach_halos(p);
+    EXPECT_EQ(domain.own(), own);
+    // What this rank must have received: every particle of another rank in
+    // the cells within `reach` of its box.
+    const Decomposition<3>& d = domain.decomposition();
+    const CellBox<3>& box = d.boxes[static_cast<std::size_t>(world->rank())];
+    std::set<std::uint32_t> expected;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      int c[3];
+      for (int a = 0; a < 3; ++a) c[a] = d.shape.coordinate(all.position[i][a], a);
+      if (d.owner(c) != world->rank() && box.cells() > 0 && box.near(c, reach)) expected.insert(all.id[i]);
+    }
+    EXPECT_EQ(p.size() - own, expected.size()) << "reach " << reach;
+    for (std::size_t k = own; k < p.size(); ++k) {
+      EXPECT_TRUE(expected.count(p.id[k])) << "unexpected halo particle " << p.id[k];
+      EXPECT_TRUE(same_state(p, k, all, p.id[k])) << "halo copy of " << p.id[k] << " differs";
+    }
+    // And every neighbour within the support of an own particle is here
+    // (own or halo): the gather loop of this rank sees all of them.
+    std::set<std::uint32_t> here(p.id.begin(), p.id.end());
+    for (std::size_t i = 0; i < own; ++i)
+      for (std::size_t j = 0; j < all.size(); j += 7) {  // a sample of the pairs
+        double r2 = 0;
+        for (int a = 0; a < 3; ++a) r2 += (p.position[i][a] - all.position[j][a]) * (p.position[i][a] - all.position[j][a]);
+        if (r2 < kSupport * kSupport) {
+          EXPECT_TRUE(here.count(all.id[j])) << "missing neighbour " << all.id[j];
+        }
+      }
+    EXPECT_EQ(world->size() == 1, world->sum(sent.particles) == 0);
+    domain.detach_halos(p);
+    EXPECT_EQ(p.size(), own);
+  }
+}
+
+TEST(MpiParallelDomain, MigrationAndRebalanceKeepEveryParticleOnce) {
+  const ParticleArrays<3> all = global_particles(16000);
+  ParticleArrays<3> p = case_on_rank0(all);
+  ParallelDomain<3> domain(*world, grid(2), 0.10);
+  domain.distribute(p);
+  // The dam break: the reservoir's water moves onto the plain, in steps
+  // smaller than a cell (as a step moves a particle less than 0.9 x 2h).
+  for (int step = 0; step < 12; ++step) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == ParticleKind::Fluid && p.position[i][0] < 1.9) p.position[i][0] += 0.08;
+    domain.migrate(p);
+    std::size_t strays = 0;  // EXPECT, not ASSERT: a rank that left early would hang the others
+    for (std::size_t i = 0; i < p.size(); ++i) strays += domain.decomposition().owner_of(p.position[i]) != world->rank();
+    EXPECT_EQ(strays, 0u) << "step " << step;
+    const std::string log = domain.rebalance_if_needed(p, 0.1 * step, step);
+    const LoadBalance now = domain.load();
+    if (world->size() > 1 && step == 11) {
+      EXPECT_LE(now.imbalance, 0.15) << now.describe();
+    }
+    if (!log.empty() && world->rank() == 0) std::printf("%s\n", log.c_str());
+  }
+  EXPECT_EQ(world->sum(static_cast<std::int64_t>(p.size())), 16000);
+  std::int64_t id_sum = 0;
+  for (std::uint32_t id : p.id) id_sum += id;
+  EXPECT_EQ(world->sum(id_sum), std::int64_t{16000} * 15999 / 2);
+  // The gather for output: rank 0 has every particle, by id, with its state.
+  const ParticleArrays<3> out = domain.gather(p);
+  if (world->rank() == 0) {
+    EXPECT_EQ(out.size(), 16000u);
+    for (std::size_t i = 0; i < std::min<std::size_t>(out.size(), all.size()); ++i) {
+      EXPECT_EQ(out.id[i], i);
+      EXPECT_EQ(out.density[i], all.density[i]);
+    }
+  } else {
+    EXPECT_EQ(out.size(), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace damsph
+
+int main(int argc, char** argv) {
+  damsph::MpiContext mpi(&argc, &argv);
+  damsph::world = &mpi;
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only rank 0 prints the report; every rank's failures count in the exit code.
+  if (mpi.rank() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int failed = RUN_ALL_TESTS();
+  const std::int64_t failures = mpi.sum(static_cast<std::int64_t>(failed != 0));
+  if (mpi.rank() == 0 && failures > 0) std::printf("%lld rank(s) failed\n", static_cast<long long>(failures));
+  return failures > 0 ? 1 : 0;
+}
