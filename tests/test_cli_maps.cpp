@@ -161,8 +161,11 @@ TEST_F(CliMaps, MapsLeaveTheFarSideOfAWallDry) {
   EXPECT_GT(far, 500);
   EXPECT_GT(near, 500);
   const Csv depth_env = read_csv(path("walled") + "/depth/envelope.csv");
-  for (const auto& row : depth_env.rows)
-    if (std::stod(row[0]) > 0.005) EXPECT_EQ(std::stod(row[5]), -9999) << "arrival at x = " << row[0];
+  for (const auto& row : depth_env.rows) {
+    if (std::stod(row[0]) > 0.005) {
+      EXPECT_EQ(std::stod(row[5]), -9999) << "arrival at x = " << row[0];
+    }
+  }
   const Csv line = read_csv(path("walled") + "/depth/profiles/line_1.csv");
   int beyond = 0;
   for (const auto& row : line.rows)

@@ -11,6 +11,7 @@
 
 #include "parallel/decomposition.hpp"
 #include "parallel/halo.hpp"
+#include "parallel/particle_packing.hpp"
 
 namespace damsph {
 namespace {
@@ -205,6 +206,46 @@ TEST(ParallelHalo, MigrationHandsOverExactlyTheParticlesThatLeftTheBox) {
   for (const Vec<2>& x : mine) left += d.owner_of(x) != 1;
   EXPECT_EQ(moved, left);
   EXPECT_GT(moved, 10u);
+}
+
+TEST(ParallelPacking, ChosenParticlesRoundTripWithTheirWholeState) {
+  // 3D: position, velocity, velocity_old (3 x 24 B), density, density_old
+  // (2 x 8 B), id 4, mk 2, kind 1 = 95 B (docs/parallel.md).
+  EXPECT_EQ(packed_particle_bytes<3>(), 95u);
+  EXPECT_EQ(packed_particle_bytes<2>(), 2 * 16u + 16u + 8u + 8u + 4u + 2u + 1u);
+  ParticleArrays<3> p;
+  p.resize(5);
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    p.position[i] = Vec<3>{{0.1 * i, 0.2, -0.3}};
+    p.velocity[i] = Vec<3>{{1.0 / (i + 1), 0, 2}};
+    p.velocity_old[i] = Vec<3>{{3, 2.0 * i, 1}};
+    p.density[i] = 1000 + i;
+    p.density_old[i] = 999 - i;
+    p.id[i] = 100 + i;
+    p.mk[i] = static_cast<std::uint16_t>(i);
+    p.kind[i] = i % 2 ? ParticleKind::FixedBound : ParticleKind::Fluid;
+  }
+  ParticleArrays<3> q;
+  q.resize(1);
+  q.id[0] = 7;
+  unpack_particles<3>(q, pack_particles<3>(p, {4, 1}));
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.id[0], 7u);  // what was there stays first
+  for (std::size_t k = 1; k < 3; ++k) {
+    const std::uint32_t i = k == 1 ? 4 : 1;
+    EXPECT_EQ(q.id[k], p.id[i]);
+    EXPECT_EQ(q.mk[k], p.mk[i]);
+    EXPECT_EQ(q.kind[k], p.kind[i]);
+    EXPECT_EQ(q.density[k], p.density[i]);
+    EXPECT_EQ(q.density_old[k], p.density_old[i]);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(q.position[k][a], p.position[i][a]);
+      EXPECT_EQ(q.velocity[k][a], p.velocity[i][a]);
+      EXPECT_EQ(q.velocity_old[k][a], p.velocity_old[i][a]);
+    }
+  }
+  EXPECT_EQ(q.derived_float.rate.size(), 3u);  // derived fields follow the size
+  EXPECT_THROW(unpack_particles<3>(q, std::vector<std::byte>(94)), std::invalid_argument);
 }
 
 TEST(ParallelLoadBalance, ImbalanceIsTheLargestLoadOverTheMean) {
