@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
 
@@ -71,42 +72,64 @@ ColumnSampler::ColumnSampler(const SnapshotData& snapshot, const RunConstants& r
     uy_[k] = particles.velocity[i][1];
   }
 
-  // Walls: who may hide what, and each partly hidden particle's volume
-  // spread over what it reaches.
-  weight_ = volume_;
+  // Walls: who may hide what from each particle. How much of its disc they
+  // hide is measured where it is needed: on a grid's points for a map
+  // (grid_weights), on the polar rule for points (point_weights).
   walls_ = WallOcclusion(boundary, run.dp, support);
   if (walls_.empty()) return;
   const std::size_t n = xy_.size();
   std::vector<std::vector<Vec<2>>> near(n);
-  hides_.assign(n, 0);
-  std::vector<char> hidden(n, 0), unhidden(n, 0);
 #pragma omp parallel for schedule(dynamic, 256)
-  for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k) {
-    const Point3& p = particles.position[source[order[k]]];
-    walls_.blockers(p, near[k]);
-    if (near[k].empty()) continue;
-    const double f = walls_.visible_fraction(xy_[k], kernel_, support, near[k].data(), near[k].size());
-    if (f < kMinVisible) {  // inside a wall: hiding it would lose its water
-      near[k].clear();
-      unhidden[k] = 1;
-      continue;
-    }
-    hides_[k] = 1;
-    weight_[k] = volume_[k] / f;
-    hidden[k] = f < 1;
-  }
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(n); ++k)
+    walls_.blockers(particles.position[source[order[k]]], near[k]);
   blocker_begin_.assign(n + 1, 0);
+  hides_.assign(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
     blocker_begin_[k + 1] = blocker_begin_[k] + static_cast<std::uint32_t>(near[k].size());
-    partly_hidden_ += hidden[k];
-    left_unhidden_ += unhidden[k];
+    hides_[k] = !near[k].empty();
   }
   blockers_.reserve(blocker_begin_[n]);
   for (std::size_t k = 0; k < n; ++k) blockers_.insert(blockers_.end(), near[k].begin(), near[k].end());
 }
 
+void ColumnSampler::point_weights() const {
+  std::call_once(point_once_, [this] {
+    point_weight_ = volume_;
+    point_hides_ = hides_;
+    if (hides_.empty()) return;
+    const double support = std::sqrt(support2_);
+    std::size_t hidden = 0, unhidden = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : hidden, unhidden)
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(xy_.size()); ++k) {
+      if (!hides_[k]) continue;
+      const std::uint32_t b = blocker_begin_[k], e = blocker_begin_[k + 1];
+      const double f = walls_.visible_fraction(xy_[k], kernel_, support, blockers_.data() + b, e - b);
+      if (f < kMinVisible) {  // inside a wall: hiding it would lose its water
+        point_hides_[k] = 0;
+        ++unhidden;
+        continue;
+      }
+      point_weight_[k] = volume_[k] / f;
+      hidden += f < 1;
+    }
+    partly_hidden_ = hidden;
+    left_unhidden_ = unhidden;
+  });
+}
+
+std::size_t ColumnSampler::partly_hidden() const {
+  point_weights();
+  return partly_hidden_;
+}
+
+std::size_t ColumnSampler::left_unhidden() const {
+  point_weights();
+  return left_unhidden_;
+}
+
 ColumnValue ColumnSampler::at(double x, double y) const {
-  return sample(x, y, weight_.data(), hides_.empty() ? nullptr : hides_.data());
+  point_weights();
+  return sample(x, y, point_weight_.data(), point_hides_.empty() ? nullptr : point_hides_.data());
 }
 
 ColumnValue ColumnSampler::sample(double x, double y, const double* weight, const char* hides) const {

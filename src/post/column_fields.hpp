@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <vector>
 
 #include "io/snapshot.hpp"
@@ -76,8 +77,11 @@ class ColumnSampler {
   /// Fluid particles whose disc a wall hides in part (their volume spread
   /// over the rest), and those left unhidden because a wall would hide
   /// nearly all of it (visible fraction under 1 %: a particle inside a wall).
-  std::size_t partly_hidden() const { return partly_hidden_; }
-  std::size_t left_unhidden() const { return left_unhidden_; }
+  std::size_t partly_hidden() const;
+  std::size_t left_unhidden() const;
+
+  ColumnSampler(const ColumnSampler&) = delete;
+  ColumnSampler& operator=(const ColumnSampler&) = delete;
 
   /// The sum at (x, y) with the particles' weights `weight` (volume over
   /// visible fraction) and, where hides[k] (null: nowhere), their blockers.
@@ -94,15 +98,20 @@ class ColumnSampler {
   CellGrid<2> cells_;
   std::vector<Vec<2>> xy_;  // sorted by cell
   std::vector<double> volume_, ux_, uy_;
-  std::vector<double> weight_;  // volume / visible fraction (polar rule), for at()
   std::vector<char> hides_;     // walls may hide points from it (empty: no walls)
   WallOcclusion walls_;
+  // For at(): volume / visible fraction on the polar rule, made at the first
+  // call (a map on a grid needs only its grid's fractions).
+  void point_weights() const;
+  mutable std::once_flag point_once_;
+  mutable std::vector<double> point_weight_;
+  mutable std::vector<char> point_hides_;
   // Per sorted particle k, the boundary positions that can hide points from
   // it: blockers_[blocker_begin_[k] .. blocker_begin_[k + 1]) (empty when no
   // wall is near, or without walls).
   std::vector<std::uint32_t> blocker_begin_;
   std::vector<Vec<2>> blockers_;
-  std::size_t partly_hidden_ = 0, left_unhidden_ = 0;
+  mutable std::size_t partly_hidden_ = 0, left_unhidden_ = 0;
 };
 
 /// The fields at the centres of `grid`'s cells. std::invalid_argument if the
