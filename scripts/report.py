@@ -211,16 +211,35 @@ def files(run, *patterns):
 def experiment_html(run):
     """What `damsph lab compare` wrote into RUN/lab-compare: the fronts'
     distances and overlap per camera frame, their figures, the sectors of
-    both, the depths at points."""
+    both, the depth differences (maps, per frame, at points, along lines),
+    and the experiment's hazard maps (`damsph hazard --experiment ... -o
+    RUN/lab-compare/hazard`)."""
     out = ""
     for p in files(run, "lab-compare/front/*comparison*.csv"):
         header, rows = read_csv(p)
         out += "<h3>Fronts: model against experiment per camera frame</h3>" + table_html(header, rows, 40)
     out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/front/*.png")[:6])
     out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/sectors/*.png"))
+    for p in files(run, "lab-compare/depth/difference.csv"):
+        header, rows = read_csv(p)
+        out += "<h3>Depth differences, experiment - model, per frame</h3>" + table_html(header, rows, 40)
+    out += "".join(png_html(p, f"{os.path.basename(p)}: experiment - model depth")
+                   for p in files(run, "lab-compare/depth/depth_difference.png", "lab-compare/depth/difference_summary.png"))
+    lines = files(run, "lab-compare/depth/line_*.png")
+    if lines:
+        out += "<h3>Depths along lines</h3>" + "".join(png_html(p, os.path.basename(p)) for p in lines)
     for p in files(run, "lab-compare/depth_points.csv"):
         header, rows = read_csv(p)
         out += "<h3>Depths at points</h3>" + table_html(header, rows, 40)
+    hazard = files(run, "lab-compare/hazard/*.png")
+    if hazard or files(run, "lab-compare/hazard/points.csv"):
+        out += ("<h3>Hazard of the experiment</h3><p>From the experiment's depth maps, with the front celerity "
+                "(1 / |grad arrival time|) as the speed: an estimate of the flow speed near the front only "
+                "(docs/theory.md, Front celerity).</p>")
+        out += "".join(png_html(p, "experiment: " + os.path.basename(p)) for p in hazard)
+        for p in files(run, "lab-compare/hazard/points.csv"):
+            header, rows = read_csv(p)
+            out += table_html(header, rows)
     return out
 
 

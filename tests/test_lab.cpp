@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -348,9 +350,42 @@ TEST(LabLayer, OpenCvStaysInSrcLab) {
     EXPECT_EQ(testing_support::read_text((src / h).string()).find("opencv2/"), std::string::npos) << h;
 }
 
+// The data rows of a damsph CSV ('#' comment lines skipped) as numbers
+// (empty cells NaN), after checking its header.
+std::vector<std::vector<double>> csv_rows(const std::string& path, const std::string& header) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header_seen) {
+      EXPECT_EQ(line, header) << path;
+      header_seen = true;
+      continue;
+    }
+    std::vector<double> v;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) v.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    if (!line.empty() && line.back() == ',') v.push_back(std::nan(""));
+    rows.push_back(v);
+  }
+  EXPECT_TRUE(header_seen) << path;
+  return rows;
+}
+
 // `damsph lab compare` against a run of a uniform 2 cm layer over the
-// camera's floor: the fronts are compared by `damsph front`, the depths at a
-// point are the experiment's (the disc) and the model's (2 cm) side by side.
+// camera's floor: the fronts are compared by `damsph front`, the depths of
+// the experiment (the disc) and the model (2 cm) per frame on the
+// experiment's grid, at a point and along a line.
+//
+// The experiment's depth at a point is interpolated among its cells; the
+// bound, 1 mm, is that of the depth test (5 sigma of the noise, 0.25 mm at
+// 2-3 cm, plus 0.3 mm of calibration and sampling) plus the bilinear
+// interpolation's error on the disc's parabola, h'' cell^2 / 8 =
+// 2 (h0 - h_edge) / R^2 x (1 cm)^2 / 8 < 0.1 mm, rounded up. The model's
+// depth of the uniform layer of 4 dp, away from its edge, is within 2 mm
+// of 4 dp (the kernel's discretisation, as in the column-field tests).
 TEST(LabCli, CompareAgainstARun) {
   const LabData& d = lab_data();
   const std::string out = fresh_directory("lab-compare");
@@ -369,35 +404,91 @@ TEST(LabCli, CompareAgainstARun) {
                  d.dir + "/masks.txt --no-overlays -q -o " + out + "/fronts");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_damsph("lab compare " + out + "/run --fronts " + out + "/fronts/fronts.csv --depth " + out +
-                 "/depth --point 0.1,0 --impact 0 0 --no-plot");
+                 "/depth --point 0.1,0 --line 0.02,0,0.35,0 --impact 0 0 --no-plot");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The default folder, RUN/lab-compare, which the run's report shows.
   const std::string compare = out + "/run/lab-compare";
   EXPECT_TRUE(fs::exists(compare + "/front/front_comparison.csv")) << r.output;
   EXPECT_TRUE(fs::exists(compare + "/sectors/sectors.csv")) << r.output;
+
+  const auto points = csv_rows(compare + "/depth_points.csv",
+                               "instant,experiment time [s],model time [s],x [m],y [m],experiment depth [m],"
+                               "model depth [m],experiment - model [m]");
+  ASSERT_EQ(points.size(), 2u);  // frames 0 and 4
+  for (const auto& v : points) {
+    ASSERT_EQ(v.size(), 8u);
+    EXPECT_NEAR(v[5], synthetic_depth(d.setup, 0.1, 0, v[1]), 0.001) << v[0];
+    EXPECT_NEAR(v[6], 4 * dp, 0.002) << v[0];
+    EXPECT_DOUBLE_EQ(v[7], v[5] - v[6]);
+  }
+  // Along the line: stations every 2 mm, each the mean over the band.
+  const auto line = csv_rows(compare + "/depth/line_1.csv",
+                             "instant,experiment time [s],model time [s],s [m],x [m],y [m],experiment depth [m],"
+                             "model depth [m],experiment - model [m]");
+  ASSERT_EQ(line.size(), 2 * 166u);  // 0.33 m / 0.002 m + 1 stations, two frames
+  int checked = 0;
+  for (const auto& v : line) {
+    const double t = v[1], x = v[4], radius = synthetic_radius(d.setup, t);
+    EXPECT_NEAR(v[3], x - 0.02, 1e-12);
+    EXPECT_DOUBLE_EQ(v[8], v[6] - v[7]);
+    // Away from the disc's edge (the band's half-width and a cell) for the
+    // experiment, and from the model layer's edge (x = 0.2 m after t = 0, 0.4 m before) for the model.
+    if (std::abs(x - radius) > 0.0075 + 0.01) {
+      EXPECT_NEAR(v[6], synthetic_depth(d.setup, x, 0, t), 0.001) << "x " << x << ", t " << t;
+      ++checked;
+    }
+    const double layer_end = v[2] == 0 ? 0.4 : 0.2;
+    if (x < layer_end - 0.02 && x > 0.03) {
+      EXPECT_NEAR(v[7], 4 * dp, 0.002) << "x " << x << ", t " << t;
+    }
+  }
+  EXPECT_GT(checked, 250);
+  // The maps: per frame, experiment - model on the experiment's grid,
+  // cells dry in both left out.
+  const auto summary = csv_rows(compare + "/depth/difference.csv",
+                                "instant,experiment time [s],model time [s],compared cells,experiment wet cells,"
+                                "model wet cells,wet in both,mean difference [m],rms difference [m],"
+                                "max abs difference [m]");
+  ASSERT_EQ(summary.size(), 2u);
+  const auto cells = csv_rows(compare + "/depth/difference_0004.csv",
+                              "x [m],y [m],experiment_depth [m],model_depth [m],experiment_minus_model [m]");
+  ASSERT_EQ(cells.size(), 40u * 60u);
+  std::size_t compared = 0;
+  for (const auto& v : cells) {
+    if (v[2] == -9999 || (v[2] <= 0.001 && v[3] <= 0.001)) {
+      EXPECT_EQ(v[4], -9999) << v[0] << ", " << v[1];
+      continue;
+    }
+    ++compared;
+    EXPECT_DOUBLE_EQ(v[4], v[2] - v[3]);
+    // Inside both (the disc of radius 0.196 m, the layer x < 0.2, |y| < 0.15):
+    // within the sum of the two bounds above, 1 + 2 mm.
+    if (std::hypot(v[0], v[1]) < 0.17 && v[0] > 0.02 && v[0] < 0.18 && std::abs(v[1]) < 0.13) {
+      EXPECT_NEAR(v[4], synthetic_depth(d.setup, v[0], v[1], 4 / d.setup.fps) - 4 * dp, 0.003) << v[0] << ", " << v[1];
+    }
+  }
+  EXPECT_EQ(static_cast<double>(compared), summary[1][3]);
+  EXPECT_GT(compared, 300u);
+  // The figures (scripts/plot_lab_compare.py, as damsph lab compare runs it without --no-plot).
+  const std::string plot = "/usr/bin/python3 " + std::string(DAMSPH_SOURCE_DIR) + "/scripts/plot_lab_compare.py " +
+                           compare + "/depth > " + out + "/plot.log 2>&1";
+  ASSERT_EQ(std::system(plot.c_str()), 0) << testing_support::read_text(out + "/plot.log");
+  for (const char* png : {"depth_difference.png", "difference_summary.png", "line_1.png"})
+    EXPECT_TRUE(fs::exists(compare + "/depth/" + png)) << png;
+
   r = run_damsph("report " + out + "/run");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string page = testing_support::read_text(out + "/run/report.html");
   EXPECT_NE(page.find("Experiment against the model"), std::string::npos);
   EXPECT_NE(page.find("Fronts: model against experiment per camera frame"), std::string::npos);
+  EXPECT_NE(page.find("Depth differences, experiment - model, per frame"), std::string::npos);
+  EXPECT_NE(page.find("depth_difference.png: experiment - model depth"), std::string::npos);
+  EXPECT_NE(page.find("Depths along lines"), std::string::npos);
   EXPECT_NE(page.find("Depths at points"), std::string::npos);
-  std::ifstream in(compare + "/depth_points.csv");
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "instant,experiment time [s],model time [s],x [m],y [m],experiment depth [m],model depth [m],"
-                  "model - experiment [m]");
-  int rows = 0;
-  while (std::getline(in, line)) {
-    double v[8];
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
-                          &v[6], &v[7]),
-              8)
-        << line;
-    EXPECT_NEAR(v[5], synthetic_depth(d.setup, 0.1, 0, v[1]), 0.002) << line;  // the cell's centre is 5 mm off
-    EXPECT_NEAR(v[6], 4 * dp, 0.002) << line;
-    ++rows;
-  }
-  EXPECT_EQ(rows, 2);
+  // Bad lines are refused with what to fix.
+  r = run_damsph("lab compare " + out + "/run --depth " + out + "/depth --line 0,0,0,0 --overwrite --no-plot");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--line"), std::string::npos) << r.output;
 }
 
 // Lambert-Beer calibrated from images of known uniform depth: a and b come

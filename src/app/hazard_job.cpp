@@ -1,12 +1,19 @@
 // `damsph hazard`: vulnerability u*y and hazard classes in the model and,
 // by Froude similarity, in the prototype; envelopes as CSV, GeoTIFF and PNG;
-// a table at points (the thesis' Tables 6.3 to 6.5).
+// a table at points (the thesis' Tables 6.3 to 6.5). Of a simulation run,
+// or of an experiment (`--experiment`: the depth maps of `damsph lab depth`
+// with the front celerity as the speed), through the same HazardEnvelope.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "app/experiment_maps.hpp"
 #include "app/map_input.hpp"
 #include "app/map_jobs.hpp"
 #include "app/python_script.hpp"
@@ -38,7 +45,14 @@ HazardSettings settings_of(const HazardOptions& o) {
   return s;
 }
 
-void write_envelope_csv(const MapRun& run, const HazardEnvelope& h, const HazardEnvelope::Maps& m) {
+// Where the maps go and on which grid: a run's or an experiment's.
+struct HazardTarget {
+  GridSpec grid;
+  std::string output_dir;
+  double wet_depth = 0;
+};
+
+void write_envelope_csv(const HazardTarget& run, const HazardEnvelope& h, const HazardEnvelope::Maps& m) {
   const MapEnvelope& e = h.envelope();
   write_raster_csv((fs::path(run.output_dir) / "hazard_envelope.csv").string(), run.grid,
                    {{"max_depth_model", "m", &e.max_depth},
@@ -58,7 +72,7 @@ void write_envelope_csv(const MapRun& run, const HazardEnvelope& h, const Hazard
                     {"risk_index", "-", &m.risk}});
 }
 
-void write_geotiffs(const MapRun& run, const HazardOptions& o, const HazardEnvelope& h,
+void write_geotiffs(const HazardTarget& run, const HazardOptions& o, const HazardEnvelope& h,
                     const HazardEnvelope::Maps& m) {
   const MapEnvelope& e = h.envelope();
   write_geotiff((fs::path(run.output_dir) / "hazard_model.tif").string(), model_geogrid(run.grid),
@@ -96,9 +110,12 @@ std::vector<std::vector<double>> table_points(const HazardOptions& o) {
   return out;
 }
 
-void write_point_table(const MapRun& run, const HazardOptions& o, const HazardSettings& s) {
-  const SnapshotEntry& e = nearest_snapshot(run.snapshots, o.time >= 0 ? o.time : 0.99);
-  const ColumnSampler sampler(read_snapshot(e.path), run.constants, run.column);
+// The column fields at a point of the instant of the table; nullopt where
+// they are unknown (an experiment's cell without a speed estimate).
+using PointSampler = std::function<std::optional<ColumnValue>(double, double)>;
+
+void write_point_table(const HazardTarget& run, const HazardOptions& o, const HazardSettings& s, double time,
+                       const PointSampler& sample) {
   const double ox = o.origin.empty() ? 0 : o.origin[0], oy = o.origin.empty() ? 0 : o.origin[1];
   write_through_temporary((fs::path(run.output_dir) / "points.csv").string(), [&](const std::string& tmp) {
     CsvWriter csv(tmp, {{"point", ""}, {"x_model", "m"}, {"y_model", "m"}, {"x_prototype", "m"},
@@ -111,14 +128,22 @@ void write_point_table(const MapRun& run, const HazardOptions& o, const HazardSe
     auto num = [](double x) { return fmt::format("{}", x); };
     int k = 0;
     for (const auto& xy : table_points(o)) {
-      const ColumnValue v = sampler.at(xy[0], xy[1]);
+      const std::optional<ColumnValue> value = sample(xy[0], xy[1]);
+      if (!value) {
+        const std::string none = "no estimate";
+        csv.row(std::vector<std::string>{fmt::format("P{}", ++k), num(xy[0]), num(xy[1]), num(ox + o.scale * xy[0]),
+                                         num(oy + o.scale * xy[1]), num(time), num(s.scale.time(time)), "", "", "",
+                                         "", "", "", "", none, none, none, none, none, ""});
+        continue;
+      }
+      const ColumnValue& v = *value;
       const HazardPoint p = classify_model(v.depth, v.speed(), v.unit_discharge(), s);
       const bool dry = !(v.depth > run.wet_depth);  // as on the maps: no class
       const auto grade = exposure_at(s, xy[0], xy[1]);
       const std::string risk = grade && !dry ? num(risk_index(p.resba, *grade, s.probability)) : "";
       csv.row(std::vector<std::string>{
           fmt::format("P{}", ++k), num(xy[0]), num(xy[1]), num(ox + o.scale * xy[0]),
-          num(oy + o.scale * xy[1]), num(e.time), num(s.scale.time(e.time)), num(v.depth),
+          num(oy + o.scale * xy[1]), num(time), num(s.scale.time(time)), num(v.depth),
           num(v.speed()), num(v.unit_discharge()), num(p.depth), num(p.speed), num(p.unit_discharge),
           num(p.hazard_rating), dry ? "dry" : resba_name(p.resba),
           dry ? "dry" : clausen_clark_name(p.clausen_clark), dry ? "dry" : fmt::format("H{}", p.arr2019),
@@ -136,23 +161,109 @@ void plot(const std::string& output_dir) {
                  "later with: /usr/bin/python3 scripts/plot_hazard.py " << output_dir << "\n";
 }
 
-int run_hazard(const HazardOptions& o) {
-  const HazardSettings s = settings_of(o);
-  table_points(o);  // bad points are an error before the maps are computed
+void write_outputs(const HazardTarget& target, const HazardOptions& o, const HazardSettings& s,
+                   const HazardEnvelope& h, double table_time, const PointSampler& sample) {
+  const HazardEnvelope::Maps m = h.maps();
+  write_envelope_csv(target, h, m);
+  write_geotiffs(target, o, h, m);
+  write_point_table(target, o, s, table_time, sample);
+}
+
+int run_hazard_of_run(const HazardOptions& o, const HazardSettings& s) {
   const MapRun run = open_map_run(o.input, "hazard");
+  const HazardTarget target{run.grid, run.output_dir, run.wet_depth};
   HazardEnvelope h(run.grid, run.wet_depth, s);
   for (const SnapshotEntry& e : run.snapshots) {
     const SnapshotData snap = read_snapshot(e.path);
     h.add(e.time, column_fields(snap, run.constants, run.grid, run.column));
   }
-  const HazardEnvelope::Maps m = h.maps();
-  write_envelope_csv(run, h, m);
-  write_geotiffs(run, o, h, m);
-  write_point_table(run, o, s);
+  const SnapshotEntry& e = nearest_snapshot(run.snapshots, o.time >= 0 ? o.time : 0.99);
+  const ColumnSampler sampler(read_snapshot(e.path), run.constants, run.column);
+  write_outputs(target, o, s, h, e.time, [&](double x, double y) { return std::optional<ColumnValue>(sampler.at(x, y)); });
   if (o.plots) plot(run.output_dir);
   std::cout << fmt::format("damsph hazard: {} snapshots on a {} x {} grid, scale 1:{} -> {}\n",
                            run.snapshots.size(), run.grid.nx, run.grid.ny, o.scale, run.output_dir);
   return 0;
+}
+
+// The options that shape a run's maps have no meaning for an experiment's,
+// whose grid and depths `damsph lab depth` fixed.
+void refuse_run_options(const MapInput& in) {
+  if (!in.run_dir.empty()) throw std::invalid_argument("give either a run directory or --experiment, not both");
+  if (!in.grid.empty())
+    throw std::invalid_argument("--grid: the experiment's maps keep the grid of damsph lab depth --grid");
+  if (in.h2 != 0 || in.z_min != -1e300 || in.z_max != 1e300)
+    throw std::invalid_argument("--smoothing, --z-min and --z-max shape a run's maps; an experiment has none");
+}
+
+void write_celerity(const HazardTarget& target, const ExperimentFlow& f) {
+  const FrontCelerity& c = f.celerity;
+  const std::string stem = (fs::path(target.output_dir) / "celerity").string();
+  write_raster_csv(stem + ".csv", target.grid,
+                   {{"arrival_time", "s", &f.arrival.time()}, {"celerity", "m/s", &c.speed},
+                    {"velocity_x", "m/s", &c.velocity_x}, {"velocity_y", "m/s", &c.velocity_y},
+                    {"fit_cells", "", &c.cells}});
+  write_geotiff(stem + ".tif", model_geogrid(target.grid),
+                {{"arrival time, interpolated [s]", f.arrival.time().values}, {"front celerity [m/s]", c.speed.values},
+                 {"velocity_x [m/s]", c.velocity_x.values}, {"velocity_y [m/s]", c.velocity_y.values}},
+                kMapNoData);
+}
+
+int run_hazard_of_experiment(const HazardOptions& o, const HazardSettings& s) {
+  refuse_run_options(o.input);
+  const ExperimentDepth e = open_experiment_depth(o.experiment, o.fps);
+  ExperimentFlowOptions fo;
+  if (o.input.wet_depth > 0) fo.wet_depth = o.input.wet_depth;
+  fo.fronts = o.experiment_fronts;
+  fo.radius = o.celerity_radius;
+  const HazardTarget target{e.grid,
+                            o.input.output_dir.empty() ? (fs::path(o.experiment) / "hazard").string() : o.input.output_dir,
+                            fo.wet_depth};
+  if (fs::exists(target.output_dir) && !fs::is_empty(target.output_dir) && !o.input.overwrite)
+    throw std::invalid_argument(target.output_dir + ": exists and is not empty (give --overwrite to write into it)");
+  fs::create_directories(target.output_dir);
+  const ExperimentFlow flow = experiment_flow(e, fo);
+  HazardEnvelope h(e.grid, fo.wet_depth, s);
+  const double table_time = o.time >= 0 ? o.time : 0.99;
+  const MapInstantFile* table = &e.instants.front();
+  for (const MapInstantFile& m : e.instants) {
+    h.add(e.time(m), experiment_fields(read_experiment_depth(e, m), flow.celerity));
+    if (std::abs(e.time(m) - table_time) < std::abs(e.time(*table) - table_time)) table = &m;
+  }
+  const Raster table_depth = read_experiment_depth(e, *table);
+  write_celerity(target, flow);
+  write_outputs(target, o, s, h, e.time(*table), [&](double x, double y) -> std::optional<ColumnValue> {
+    const double depth = interpolate_valid(table_depth, x, y, kMapNoData);
+    const double vx = interpolate_valid(flow.celerity.velocity_x, x, y, kMapNoData);
+    const double vy = interpolate_valid(flow.celerity.velocity_y, x, y, kMapNoData);
+    if (std::isnan(depth)) return std::nullopt;
+    ColumnValue v;
+    v.depth = depth;
+    if (!(depth > fo.wet_depth)) return v;  // dry: no speed needed
+    if (std::isnan(vx) || std::isnan(vy)) return std::nullopt;
+    v.velocity_x = vx;
+    v.velocity_y = vy;
+    return v;
+  });
+  if (o.plots) plot(target.output_dir);
+  std::vector<double> speeds;
+  for (double u : flow.celerity.speed.values)
+    if (u != kMapNoData) speeds.push_back(u);
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2), speeds.end());
+  std::cout << fmt::format(
+      "damsph hazard: experiment, {} depth maps on a {} x {} grid; arrival from {}; front celerity estimated in {} "
+      "of the {} cells ever wet (median {:.3g} m/s), the others left out; scale 1:{} -> {}\n",
+      e.instants.size(), e.grid.nx, e.grid.ny, flow.source, speeds.size(), flow.wet_cells,
+      speeds.empty() ? std::nan("") : speeds[speeds.size() / 2], o.scale, target.output_dir);
+  return 0;
+}
+
+int run_hazard(const HazardOptions& o) {
+  const HazardSettings s = settings_of(o);
+  table_points(o);  // bad points are an error before the maps are computed
+  if (!o.experiment.empty()) return run_hazard_of_experiment(o, s);
+  if (!o.experiment_fronts.empty()) throw std::invalid_argument("--fronts goes with --experiment");
+  return run_hazard_of_run(o, s);
 }
 
 }  // namespace

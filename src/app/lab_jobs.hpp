@@ -45,6 +45,9 @@ struct LabDepthOptions {
 
 struct LabSyntheticOptions {
   lab::SyntheticSetup setup;
+  /// A depth map of `damsph depth` (.csv or .tif) or a folder of them (its
+  /// output folder): frames of that flood instead of the disc.
+  std::string depth_maps;
   std::string output_dir;
   bool overwrite = false;
 };
@@ -56,6 +59,8 @@ struct LabCompareOptions {
   std::string depth_dir;        // `damsph lab depth`'s output folder; empty: no depth comparison
   double fps = 41.388;          // camera frame N <-> the run at t = N / fps
   std::vector<std::string> points;  // "x,y" (m): depths compared there
+  std::vector<std::string> lines;   // "x1,y1,x2,y2[,half_width,step]" (m), as `damsph depth --line`
+  double wet_depth = 0.001;         // m: the difference maps leave out cells dry in both
   std::vector<double> impact;   // x y (m): sector analysis of both fronts; empty: none
   bool plot = true;
   bool overwrite = false;

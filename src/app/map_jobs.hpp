@@ -29,7 +29,13 @@ struct DepthOptions {
 };
 
 struct HazardOptions {
-  MapInput input;
+  MapInput input;                   // run_dir empty with `experiment`
+  /// `damsph lab depth`'s output folder: the hazard of the experiment, its
+  /// speed estimated by the front celerity (app/experiment_maps.hpp).
+  std::string experiment;
+  std::string experiment_fronts;    // fronts.csv of `damsph lab fronts`: the arrival from these
+  double fps = 41.388;              // the camera's: frame N at N / fps
+  double celerity_radius = 0;       // m: the celerity's fitting radius; 0: 4 cells
   double scale = 1;                 // Froude length scale L (prototype / model)
   std::string debris = "urban";     // Defra debris factor: pasture, woodland, urban
   double defra_top = 2.0;
@@ -39,7 +45,7 @@ struct HazardOptions {
   int epsg = 0;                     // CRS of the prototype GeoTIFF
   std::vector<double> origin;       // prototype X,Y of the model's origin (m)
   std::vector<std::string> points;  // "x,y" (model, m) for the table
-  double time = -1;                 // s: instant of the table; < 0: the last snapshot
+  double time = -1;                 // s: instant of the table (nearest snapshot or frame); < 0: 0.99
   bool plots = true;                // PNG maps by scripts/plot_hazard.py
 };
 

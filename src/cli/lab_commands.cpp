@@ -84,12 +84,21 @@ void add_lab_commands(CLI::App& app, LabCommands& l) {
 
   LabCompareOptions& m = l.compare_options;
   l.compare = l.lab->add_subcommand("compare", "Experiment against a simulation run: fronts (distance, overlap), "
-                                               "sector speeds, depths at points");
+                                               "sector speeds, depth differences (maps, points, lines)");
   l.compare->add_option("run", m.run_dir, "Run directory (3D)")->required()->check(CLI::ExistingDirectory);
   l.compare->add_option("-o,--output", m.output_dir, "Output folder (default RUN/lab-compare, which `damsph report` shows)");
   l.compare->add_option("--fronts", m.fronts, "fronts.csv of `damsph lab fronts`")->check(CLI::ExistingFile);
-  l.compare->add_option("--depth", m.depth_dir, "Output folder of `damsph lab depth`")->check(CLI::ExistingDirectory);
+  l.compare->add_option("--depth", m.depth_dir,
+                        "Output folder of `damsph lab depth`: maps of experiment - model depth per frame")
+      ->check(CLI::ExistingDirectory);
   l.compare->add_option("--point", m.points, "x,y (m) where depths are compared, repeatable")->allow_extra_args(false);
+  l.compare->add_option("--line", m.lines,
+                        "x1,y1,x2,y2[,half_width,step] (m): depths compared along the line, repeatable (as "
+                        "`damsph depth --line`; defaults 0.0075 and 0.002)")
+      ->allow_extra_args(false);
+  l.compare->add_option("--wet-depth", m.wet_depth,
+                        "The difference maps leave out cells no deeper than this in both (m; default 0.001)")
+      ->check(CLI::NonNegativeNumber);
   l.compare->add_option("--impact", m.impact, "Impact point x y (m): sector speeds of both fronts")->expected(2);
   l.compare->add_option("--fps", m.fps, "Camera frame rate (Hz): frame N against the run at N / fps (default 41.388)")
       ->check(CLI::PositiveNumber);
@@ -98,7 +107,7 @@ void add_lab_commands(CLI::App& app, LabCommands& l) {
 
   LabSyntheticOptions& s = l.synthetic_options;
   l.synthetic = l.lab->add_subcommand("synthetic", "Synthetic lab data of known truth (chessboards, ground points, "
-                                                   "masks, background, frames of a spreading disc)");
+                                                   "masks, background, frames of a spreading disc or of depth maps)");
   l.synthetic->add_option("-o,--output", s.output_dir, "Output folder")->required();
   l.synthetic->add_option("--width", s.setup.width, "Frame width (px) (default 640)")->check(CLI::Range(64, 10000));
   l.synthetic->add_option("--height", s.setup.height, "Frame height (px) (default 480)")->check(CLI::Range(64, 10000));
@@ -106,6 +115,10 @@ void add_lab_commands(CLI::App& app, LabCommands& l) {
   l.synthetic->add_option("--boards", s.setup.boards, "Chessboard views (default 12; 0: none)")->check(CLI::Range(0, 100));
   l.synthetic->add_option("--noise", s.setup.noise, "Relative Gaussian noise (default 0.004)")->check(CLI::Range(0.0, 0.5));
   l.synthetic->add_flag("--8bit", l.eight_bit, "8-bit PNG frames instead of 16-bit TIFF");
+  l.synthetic->add_option("--depth-maps", s.depth_maps,
+                          "A depth map of `damsph depth` (CSV or GeoTIFF) or its output folder: frames of that "
+                          "simulated flood instead of the disc (frame k = the k-th map)")
+      ->check(CLI::ExistingPath);
   l.synthetic->add_flag("--overwrite", s.overwrite, "Write into a non-empty output folder");
 }
 

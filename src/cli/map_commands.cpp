@@ -7,15 +7,19 @@
 namespace damsph::cli {
 namespace {
 
-void add_input_options(CLI::App* cmd, MapInput& in, std::string& grid) {
-  cmd->add_option("run", in.run_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
+void add_input_options(CLI::App* cmd, MapInput& in, std::string& grid, bool run_required = true) {
+  auto* run = cmd->add_option("run", in.run_dir, run_required ? "Run directory" : "Run directory (or --experiment)")
+                  ->check(CLI::ExistingDirectory);
+  if (run_required) run->required();
   cmd->add_option("-o,--output", in.output_dir, "Output folder (default: RUN/<command>)");
   cmd->add_option("--grid", grid, "xmin,ymin,xmax,ymax,cell (m); default: the run's extent, cell h");
   cmd->add_option("--z-min", in.z_min, "Count fluid particles with z >= this (m)");
   cmd->add_option("--z-max", in.z_max, "Count fluid particles with z <= this (m)");
   cmd->add_option("--smoothing", in.h2, "Smoothing length of the maps' 2D kernel (m); default: the run's h")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--wet-depth", in.wet_depth, "A cell is wet above this depth (m); default: one dp")
+  cmd->add_option("--wet-depth", in.wet_depth,
+                  run_required ? "A cell is wet above this depth (m); default: one dp"
+                               : "A cell is wet above this depth (m); default: one dp (--experiment: 0.001)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--overwrite", in.overwrite, "Allow writing into a non-empty output folder");
 }
@@ -49,7 +53,20 @@ void add_map_commands(CLI::App& app, MapCommands& m) {
 
   m.hazard = app.add_subcommand("hazard", "Vulnerability u*y and hazard classes, model and prototype; GeoTIFF/PNG maps");
   HazardOptions& h = m.hazard_options;
-  add_input_options(m.hazard, h.input, m.hazard_grid);
+  add_input_options(m.hazard, h.input, m.hazard_grid, false);
+  m.hazard->add_option("--experiment", h.experiment,
+                       "Output folder of `damsph lab depth`: the experiment's hazard (speed = front celerity) "
+                       "instead of a run's; -o defaults to EXPERIMENT/hazard")
+      ->check(CLI::ExistingDirectory);
+  m.hazard->add_option("--fronts", h.experiment_fronts,
+                       "With --experiment: fronts.csv of `damsph lab fronts`, the arrival times from these fronts "
+                       "(default: from the depth maps)")
+      ->check(CLI::ExistingFile);
+  m.hazard->add_option("--fps", h.fps, "With --experiment: camera frame rate (Hz), frame N at N / fps (default 41.388)")
+      ->check(CLI::PositiveNumber);
+  m.hazard->add_option("--celerity-radius", h.celerity_radius,
+                       "With --experiment: radius of the arrival-time plane fit for the celerity (m; default 4 cells)")
+      ->check(CLI::PositiveNumber);
   m.hazard->add_option("--scale", h.scale, "Froude length scale L = prototype/model (30 for 1:30)")
       ->check(CLI::PositiveNumber);
   m.hazard->add_option("--debris", h.debris, "Defra debris factor land use")
@@ -79,6 +96,10 @@ int run_map_commands(MapCommands& m) {
   }
   if (m.hazard && *m.hazard) {
     if (!parse_grid(m.hazard_grid, m.hazard_options.input, "hazard")) return 2;
+    if (m.hazard_options.input.run_dir.empty() && m.hazard_options.experiment.empty()) {
+      std::cerr << "damsph hazard: give a run directory, or --experiment LAB_DEPTH_DIR (damsph lab depth's output)\n";
+      return 2;
+    }
     if (!m.hazard_origin.empty()) {
       try {
         m.hazard_options.origin = parse_numbers(m.hazard_origin, 2, "--origin");

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "lab/opencv_support.hpp"
+#include "post/map_envelope.hpp"
 
 namespace damsph::lab {
 namespace fs = std::filesystem;
@@ -24,14 +25,23 @@ struct Camera {
   cv::Vec3d t;
 };
 
-// An oblique camera 1.3 m above the floor, behind and to the side of the
-// breach, looking at (0.45, 0, 0).
+// The disc's view: an oblique camera 1.3 m above the floor, behind and to
+// the side of the breach, looking at (0.4, 0, 0); other views shift the
+// target and scale the eye's offset from it.
+const cv::Vec3d kDiscEye(0.25, -0.45, 1.3), kDiscTarget(0.4, 0.0, 0.0);
+
+cv::Vec3d view_target(const SyntheticSetup& s) { return {s.view_x, s.view_y, 0.0}; }
+// A floor point of the disc's view moved to the setup's view.
+cv::Point3d in_view(const SyntheticSetup& s, double x, double y) {
+  return {s.view_x + s.view_scale * (x - kDiscTarget[0]), s.view_y + s.view_scale * (y - kDiscTarget[1]), 0.0};
+}
+
 Camera camera_of(const SyntheticSetup& s) {
   Camera c;
   const double f = 0.95 * s.width;
   c.k = cv::Matx33d(f, 0, 0.5 * s.width + 3.2, 0, f, 0.5 * s.height - 2.7, 0, 0, 1);
   c.dist = (cv::Mat_<double>(1, 5) << -0.11, 0.035, 0.0008, -0.0006, 0.0);
-  const cv::Vec3d eye(0.25, -0.45, 1.3), target(0.4, 0.0, 0.0), up(1, 0, 0);
+  const cv::Vec3d target = view_target(s), eye = target + s.view_scale * (kDiscEye - kDiscTarget), up(1, 0, 0);
   const cv::Vec3d z = cv::normalize(target - eye);
   const cv::Vec3d x = cv::normalize(z.cross(up));
   const cv::Vec3d y = z.cross(x);
@@ -79,16 +89,18 @@ double light_at(const SyntheticSetup& s, int u, int v) {
   return s.light * (s.sixteen_bit ? 1.0 : 200.0 / 40000.0) * (1 - s.light_falloff * r2);
 }
 
-// water < 0: the disc at time t; 0: dry; > 0: a uniform layer of that depth (m).
-cv::Mat render(const SyntheticSetup& s, const cv::Mat& world, double t, double water, std::mt19937& rng) {
+// A frame of the water depth(x, y) (m) under the light field, with noise;
+// depths beyond the law's monotone branch as its end.
+template <class Depth>
+cv::Mat render(const SyntheticSetup& s, const cv::Mat& world, const Depth& depth, std::mt19937& rng) {
   std::normal_distribution<double> gauss(0, 1);
   const int type = s.sixteen_bit ? CV_16U : CV_8U;
-  const double top = s.sixteen_bit ? 65535 : 255;
+  const double top = s.sixteen_bit ? 65535 : 255, deepest = s.law.peak_depth();
   cv::Mat out(s.height, s.width, type);
   for (int v = 0; v < s.height; ++v)
     for (int u = 0; u < s.width; ++u) {
       const cv::Point2d p = world.at<cv::Point2d>(v, u);
-      const double h = water < 0 ? synthetic_depth(s, p.x, p.y, t) : water;
+      const double h = std::min(depth(p.x, p.y), deepest);
       double i = light_at(s, u, v) * std::exp(-s.law.attenuation(h)) * (1 + s.noise * gauss(rng));
       i = std::min(top, std::max(0.0, std::round(i)));
       if (type == CV_16U) out.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(i);
@@ -143,6 +155,39 @@ Calibration synthetic_camera(const SyntheticSetup& s) {
 
 double synthetic_radius(const SyntheticSetup& s, double t) { return s.r0 + s.speed * t; }
 
+double flood_depth(const Raster& depth, double x, double y) {
+  const double h = interpolate_valid(depth, x, y, kMapNoData);
+  return std::isnan(h) ? 0.0 : std::max(h, 0.0);
+}
+
+void view_covering(SyntheticSetup& s, const GridSpec& g) {
+  s.view_x = g.x0 + 0.5 * g.nx * g.cell;
+  s.view_y = g.y0 + 0.5 * g.ny * g.cell;
+  std::vector<cv::Point3d> edge;
+  for (int i = 0; i <= 2; ++i)
+    for (int j = 0; j <= 2; ++j)
+      if (i != 1 || j != 1) edge.emplace_back(g.x0 + 0.5 * i * g.nx * g.cell, g.y0 + 0.5 * j * g.ny * g.cell, 0.0);
+  const double margin = 0.03 * s.width;
+  auto fits = [&](double scale) {
+    s.view_scale = scale;
+    const Camera c = camera_of(s);
+    for (const cv::Point3d& p : edge)
+      if ((c.r * cv::Vec3d(p.x, p.y, p.z) + c.t)[2] <= 0) return false;  // behind the camera
+    std::vector<cv::Point2d> px;
+    cv::projectPoints(edge, rotation_vector(c.r), c.t, c.k, c.dist, px);
+    for (const cv::Point2d& q : px)
+      if (q.x < margin || q.y < margin || q.x > s.width - 1 - margin || q.y > s.height - 1 - margin) return false;
+    return true;
+  };
+  double lo = 1e-3, hi = 1e3;
+  if (!fits(hi)) throw std::runtime_error("lab synthetic: no camera distance shows the whole map");
+  for (int it = 0; it < 60; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    if (fits(mid)) hi = mid; else lo = mid;
+  }
+  s.view_scale = hi;
+}
+
 double synthetic_depth(const SyntheticSetup& s, double x, double y, double t) {
   if (x < 0) return std::abs(y) < s.wall_half_width && x > -0.08 ? s.h0 : 0;
   const double r = std::hypot(x, y), big_r = synthetic_radius(s, t);
@@ -151,7 +196,7 @@ double synthetic_depth(const SyntheticSetup& s, double x, double y, double t) {
   return s.h_edge + (s.h0 - s.h_edge) * (1 - q * q);
 }
 
-int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
+int write_synthetic(const std::string& folder, const SyntheticSetup& s, const SyntheticFlood* flood) {
   const Camera c = camera_of(s);
   const Calibration truth = synthetic_camera(s);
   fs::create_directories(fs::path(folder) / "frames");
@@ -180,7 +225,7 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
     g << "# u v (raw px)  x y (m): marks on the floor\n";
     std::vector<cv::Point3d> marks;
     for (double x : {0.1, 0.45, 0.8})
-      for (double y : {-0.35, 0.0, 0.35}) marks.emplace_back(x, y, 0);
+      for (double y : {-0.35, 0.0, 0.35}) marks.push_back(in_view(s, x, y));
     std::vector<cv::Point2d> px;
     cv::projectPoints(marks, rotation_vector(c.r), c.t, c.k, c.dist, px);
     for (std::size_t i = 0; i < marks.size(); ++i)
@@ -189,8 +234,9 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
   }
   {
     std::ofstream m(fs::path(folder) / "masks.txt");
-    m << "# the reservoir's wall and gate (x < 0), in metres on the floor\n";
-    m << cv::format("world %.3f %.3f  0 %.3f  0 %.3f  %.3f %.3f\n", -0.1, -s.wall_half_width - 0.05,
+    if (flood) m << "# none: the depth maps of a simulation have no wall to hide\n";
+    else m << "# the reservoir's wall and gate (x < 0), in metres on the floor\n";
+    if (!flood) m << cv::format("world %.3f %.3f  0 %.3f  0 %.3f  %.3f %.3f\n", -0.1, -s.wall_half_width - 0.05,
                     -s.wall_half_width - 0.05, s.wall_half_width + 0.05, -0.1, s.wall_half_width + 0.05);
     ++files;
   }
@@ -199,7 +245,11 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
     Calibration t = truth;
     write_calibration((fs::path(folder) / "truth_calibration.yaml").string(), t);
     std::ofstream disc(fs::path(folder) / "truth.txt");
-    disc << cv::format("# the synthetic disc: R(t) = r0 + speed t; h = h_edge + (h0 - h_edge)(1 - (r/R)^2)\n"
+    if (flood) {
+      disc << "# the frames rendered from depth maps: frame k, the map it shows\n";
+      for (std::size_t k = 0; k < flood->depth.size(); ++k)
+        disc << "frame " << k << " " << (k < flood->sources.size() ? flood->sources[k] : std::string("?")) << "\n";
+    } else disc << cv::format("# the synthetic disc: R(t) = r0 + speed t; h = h_edge + (h0 - h_edge)(1 - (r/R)^2)\n"
                        "fps %.6g\nr0 %.6g\nspeed %.6g\nh0 %.6g\nh_edge %.6g\nnoise %.6g\n",
                        s.fps, s.r0, s.speed, s.h0, s.h_edge, s.noise);
     files += 2;
@@ -214,7 +264,8 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
       world.at<cv::Point2d>(v, u) = cv::Point2d(X, Y);
     }
   const std::string ext = s.sixteen_bit ? ".tif" : ".png";
-  if (!cv::imwrite((fs::path(folder) / ("background" + ext)).string(), render(s, world, 0, 0.0, rng),
+  if (!cv::imwrite((fs::path(folder) / ("background" + ext)).string(),
+                   render(s, world, [](double, double) { return 0.0; }, rng),
                    {cv::IMWRITE_TIFF_COMPRESSION, 1}))
     throw std::runtime_error((fs::path(folder) / ("background" + ext)).string() + ": cannot write the image");
   ++files;
@@ -222,21 +273,26 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s) {
   fs::create_directories(fs::path(folder) / "known");
   for (double h : {0.005, 0.01, 0.02, 0.03}) {
     const std::string path = (fs::path(folder) / "known" / cv::format("depth_%.3f", h)).string() + ext;
-    if (!cv::imwrite(path, render(s, world, 0, h, rng), {cv::IMWRITE_TIFF_COMPRESSION, 1}))
+    if (!cv::imwrite(path, render(s, world, [h](double, double) { return h; }, rng), {cv::IMWRITE_TIFF_COMPRESSION, 1}))
       throw std::runtime_error(path + ": cannot write the image");
     ++files;
   }
   bool failed = false;
+  const int frames = flood ? static_cast<int>(flood->depth.size()) : s.frames;
 #pragma omp parallel for schedule(dynamic) reduction(|| : failed)
-  for (int n = 0; n < s.frames; ++n) {
+  for (int n = 0; n < frames; ++n) {
     std::mt19937 frame_rng(s.seed * 7919u + static_cast<unsigned>(n) + 1u);
-    const cv::Mat f = render(s, world, n / s.fps, -1.0, frame_rng);
+    const double t = n / s.fps;
+    const cv::Mat f = flood ? render(s, world, [&](double x, double y) { return flood_depth(flood->depth[n], x, y); },
+                                     frame_rng)
+                            : render(s, world, [&](double x, double y) { return synthetic_depth(s, x, y, t); },
+                                     frame_rng);
     // Uncompressed TIFF, as lab cameras write them (OpenCV's default, LZW, decodes 7 times slower).
     failed = failed || !cv::imwrite((fs::path(folder) / "frames" / cv::format("frame_%05d", n)).string() + ext, f,
                                     {cv::IMWRITE_TIFF_COMPRESSION, 1});
   }
   if (failed) throw std::runtime_error((fs::path(folder) / "frames").string() + ": cannot write the frames");
-  return files + s.frames;
+  return files + frames;
 }
 
 }  // namespace damsph::lab

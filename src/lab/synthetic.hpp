@@ -10,12 +10,21 @@
 // inside (a bore of height h_edge at the front, like a real dam-break
 // front), 0 outside. Behind the wall (-0.08 < x < 0, |y| < wall_half_width)
 // a reservoir of depth h0 that the mask (-0.1 < x < 0) must hide.
+//
+// Or a simulated flood: frames rendered from depth maps on world grids
+// (the maps `damsph depth` writes, post/raster_file.hpp), the depth at a
+// pixel's floor point interpolated bilinearly among the map's cells (0 off
+// the map and in cells without a value), through the same law, light field,
+// noise and camera, the camera moved back (view_scale) and aimed at the
+// map's centre so that it sees the whole map.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lab/calibration.hpp"
 #include "lab/lambert_beer.hpp"
+#include "post/raster.hpp"
 
 namespace damsph::lab {
 
@@ -34,7 +43,25 @@ struct SyntheticSetup {
   int boards = 12;              // chessboard views (0: none)
   ChessboardSpec board{9, 6, 0.05};
   unsigned seed = 1;
+  /// The floor point the camera looks at (m), and its distance from it as a
+  /// multiple of the disc's view (camera 1.3 m above the floor).
+  double view_x = 0.4, view_y = 0.0, view_scale = 1.0;
 };
+
+/// Depth maps to render instead of the disc: frame k of the output is
+/// depth[k] (m; kMapNoData where a cell has no value), from `sources[k]`.
+struct SyntheticFlood {
+  std::vector<Raster> depth;
+  std::vector<std::string> sources;  // for truth.txt: the file and instant of each frame
+};
+
+/// m: the flood's depth at (x, y) (the rendering's rule above).
+double flood_depth(const Raster& depth, double x, double y);
+
+/// Aims the camera of `setup` at the centre of `grid` and moves it back
+/// until every corner and edge midpoint of the grid is in the frame, 3 % of
+/// its width from the border. std::runtime_error if no distance does.
+void view_covering(SyntheticSetup& setup, const GridSpec& grid);
 
 /// The camera of the setup as a calibration (the truth the pipeline should recover).
 Calibration synthetic_camera(const SyntheticSetup& setup);
@@ -48,7 +75,10 @@ double synthetic_radius(const SyntheticSetup& setup, double t);
 /// layers of depth H m: 0.005 0.01 0.02 0.03), frames/frame_NNNNN.(tif|png) at
 /// t = N / fps, truth_calibration.yaml (the true camera, a calibration
 /// file) and truth.txt (the disc). Returns the number of
-/// files written.
-int write_synthetic(const std::string& folder, const SyntheticSetup& setup);
+/// files written. With `flood`, the frames are its maps (setup.frames is
+/// ignored), masks.txt holds no polygon (a simulated floor has no wall to
+/// hide) and truth.txt names the maps; depths beyond the law's monotone
+/// branch are rendered at its end, h* (the pipeline reads them as saturated).
+int write_synthetic(const std::string& folder, const SyntheticSetup& setup, const SyntheticFlood* flood = nullptr);
 
 }  // namespace damsph::lab

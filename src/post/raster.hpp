@@ -37,4 +37,11 @@ struct Raster {
   double at(int ix, int iy) const { return values[static_cast<std::size_t>(iy) * grid.nx + ix]; }
 };
 
+/// Bilinear interpolation between the cell centres of `r` over the cells
+/// that hold a value (not `nodata`): the weights of the four centres around
+/// (x, y) renormalised over those with a value. Between the outermost
+/// centres and the grid's edge the value is that of the edge (clamped).
+/// NaN outside the grid or where none of the four centres holds a value.
+double interpolate_valid(const Raster& r, double x, double y, double nodata);
+
 }  // namespace damsph
