@@ -81,8 +81,9 @@ def difference_maps(out, summary):
         ax.set_ylabel("y (m)")
     for ax in list(axes.flat)[len(maps):]:
         ax.set_visible(False)
-    fig.colorbar(im, ax=axes, shrink=0.85,
-                 label="experiment - model depth (mm); blue: the experiment is deeper")
+    fig.colorbar(im, ax=axes, shrink=0.85, label="experiment - model depth (mm)")
+    fig.suptitle("Water depth, experiment - model: blue where the experiment is deeper, red where the model is; "
+                 "grey: not seen, or dry in both", fontsize=9)
     path = os.path.join(out, "depth_difference.png")
     fig.savefig(path, dpi=100, bbox_inches="tight")
     plt.close(fig)

@@ -476,10 +476,14 @@ TEST(LabCli, CompareAgainstARun) {
   for (const char* png : {"depth_difference.png", "difference_summary.png", "line_1.png"})
     EXPECT_TRUE(fs::exists(compare + "/depth/" + png)) << png;
 
+  // The experiment's hazard filed with the comparison, where the report looks for it.
+  r = run_damsph("hazard --experiment " + out + "/depth --no-plots -o " + compare + "/hazard");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_damsph("report " + out + "/run");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string page = testing_support::read_text(out + "/run/report.html");
   EXPECT_NE(page.find("Experiment against the model"), std::string::npos);
+  EXPECT_NE(page.find("Hazard of the experiment"), std::string::npos);
   EXPECT_NE(page.find("Fronts: model against experiment per camera frame"), std::string::npos);
   EXPECT_NE(page.find("Depth differences, experiment - model, per frame"), std::string::npos);
   EXPECT_NE(page.find("depth_difference.png: experiment - model depth"), std::string::npos);

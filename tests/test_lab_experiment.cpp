@@ -14,6 +14,7 @@
 
 #include "app/map_input.hpp"
 #include "cli_support.hpp"
+#include "post_support.hpp"
 #include "io/geotiff.hpp"
 #include "lab/calibration.hpp"
 #include "lab/depth_map.hpp"
@@ -148,6 +149,61 @@ TEST(LabSyntheticFlood, RendersDepthMapsThatLabDepthRecovers) {
   r = run_damsph("lab synthetic --depth-maps " + dir + "/speed.csv --boards 0 -o " + dir + "/lab-bad2");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("speed.csv: no map named 'depth' (it has 'speed [m/s]')"), std::string::npos) << r.output;
+}
+
+// The loop a lab would run to test its pipeline on a simulated flood: a
+// run saved at the camera's rate (snapshot N at N / fps, as the thesis'
+// runs), `damsph depth` of it, frames rendered from those maps, `damsph lab
+// depth` of the frames, and `damsph lab compare` of that experiment against
+// the same run: the differences are the pipeline's own error, within the
+// noise bound above wherever the model's map is smooth on the scale of a
+// cell (the layer's edge, smoothed over the kernel's 2h = 1.5 cm, is left
+// out: 2 cells around any cell whose neighbours differ from it by more than 1 mm).
+TEST(LabSyntheticFlood, ClosesTheLoopThroughDamsphDepthAndLabCompare) {
+  const std::string dir = fresh_directory("lab-loop");
+  const RunDirectory run = RunDirectory::create(dir + "/run", false);
+  const double dp = 0.005, fps = 41.388;
+  for (int k = 0; k < 3; ++k)
+    damsph::testing::write_run_snapshot(
+        run, k, k / fps, damsph::testing::uniform_layer(dp, 1.5 * dp, 0, -0.15, 36 + 8 * k, 60, 3 + k, 0, 1000, {1, 0, 0}));
+  auto r = run_damsph("depth " + dir + "/run --grid 0,-0.2,0.4,0.2,0.01 --line 0,0,0.3,0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_damsph("lab synthetic --depth-maps " + dir + "/run/depth --boards 0 --width 480 --height 360 -o " + dir + "/lab");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_damsph("lab depth " + dir + "/lab/frames -c " + dir + "/lab/truth_calibration.yaml --background " + dir +
+                 "/lab/background.tif --grid 0,-0.2,0.4,0.2,0.01 -q -o " + dir + "/lab/depth");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_damsph("lab compare " + dir + "/run --depth " + dir + "/lab/depth --no-plot");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const SyntheticSetup s;
+  std::size_t compared = 0;
+  double worst_ratio = 0;
+  for (int k = 0; k < 3; ++k) {
+    const RasterFile f = read_raster_file(dir + "/run/lab-compare/depth/difference_000" + std::to_string(k) + ".csv");
+    const Raster &model = f.band("model_depth"), &diff = f.band("experiment_minus_model");
+    const GridSpec& g = f.grid;
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix) {
+        bool edge = false;
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dx = -2; dx <= 2; ++dx) {
+            const int jx = std::clamp(ix + dx, 0, g.nx - 1), jy = std::clamp(iy + dy, 0, g.ny - 1);
+            for (int ey = -1; ey <= 1; ++ey)
+              for (int ex = -1; ex <= 1; ++ex) {
+                const int kx = std::clamp(jx + ex, 0, g.nx - 1), ky = std::clamp(jy + ey, 0, g.ny - 1);
+                edge = edge || std::abs(model.at(kx, ky) - model.at(jx, jy)) > 0.001;
+              }
+          }
+        if (edge || diff.at(ix, iy) == kMapNoData) continue;
+        const double bound = depth_bound(s.law, s.noise, model.at(ix, iy));
+        worst_ratio = std::max(worst_ratio, std::abs(diff.at(ix, iy)) / bound);
+        EXPECT_LE(std::abs(diff.at(ix, iy)), bound) << "frame " << k << " at " << g.centre_x(ix) << ", " << g.centre_y(iy);
+        ++compared;
+      }
+  }
+  std::printf("loop run -> depth -> frames -> lab depth -> compare: %zu wet cells within %.2f of the bound\n", compared,
+              worst_ratio);
+  EXPECT_GT(compared, 600u);
 }
 
 namespace {

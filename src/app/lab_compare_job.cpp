@@ -160,13 +160,13 @@ void compare_depths(const LabCompareOptions& o) {
       }
     }
   }
-  const std::string matched = fmt::format("camera frame N of {} against the snapshot of {} nearest to N / {} s",
+  const std::string matched = fmt::format("camera frame N of {} against the snapshot of {} nearest to t = N / {} Hz",
                                           o.depth_dir, o.run_dir, o.fps);
   write_commented_csv((fs::path(dir) / "difference.csv").string(),
                       {"damsph lab compare: experiment - model water depth per frame on the experiment's grid (" +
-                           fmt::format("{} x {} cells of {} m", grid.nx, grid.ny, grid.cell) +
+                           fmt::format("{} x {} cells of {:.12g} m", grid.nx, grid.ny, grid.cell) +
                            "), in difference_NNNN.csv; cells without an experiment value, or dry in both (depth <= " +
-                           fmt::format("{} m", o.wet_depth) + "), are left out",
+                           fmt::format("{:.12g} m", o.wet_depth) + "), are left out",
                        matched},
                       {{"instant", ""}, {"experiment time", "s"}, {"model time", "s"}, {"compared cells", ""},
                        {"experiment wet cells", ""}, {"model wet cells", ""}, {"wet in both", ""},

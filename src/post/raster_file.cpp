@@ -147,10 +147,12 @@ RasterFile read_csv_raster(const std::string& path) {
   if (cx > 0 && cy > 0 && !multiple_of(std::max(cx, cy), cell))
     throw IoError(fmt::format("{}: the cells are {} m apart in x but {} m in y; a map has square cells", path, cx, cy));
   if (!(cell > 0)) throw IoError(fmt::format("{}: one cell only; its size cannot be told", path));
+  // To the 12 digits the centres are written with: 0.01, not 0.009999999999999998.
+  auto rounded = [](double v) { return std::stod(fmt::format("{:.12g}", v)); };
   GridSpec& g = f.grid;
-  g.cell = cell;
-  g.x0 = xs.front() - 0.5 * cell;
-  g.y0 = ys.front() - 0.5 * cell;
+  g.cell = rounded(cell);
+  g.x0 = rounded(xs.front() - 0.5 * cell);
+  g.y0 = rounded(ys.front() - 0.5 * cell);
   g.nx = static_cast<int>(std::lround((xs.back() - xs.front()) / cell)) + 1;
   g.ny = static_cast<int>(std::lround((ys.back() - ys.front()) / cell)) + 1;
   if (g.size() > 200'000'000) throw IoError(fmt::format("{}: a grid of {} x {} cells is too large", path, g.nx, g.ny));
