@@ -235,10 +235,10 @@ double num(const std::string& s) { return s.empty() ? std::nan("") : std::stod(s
 }  // namespace
 
 // The hazard of the synthetic experiment: the disc spreads at 1.2 m/s, so
-// the front celerity from its depth maps must be 1.2 m/s (bounds of
-// PostFrontCelerity: every cell within 21 %, the RMS under 3 %; the camera's
-// edge, sampled to a fraction of a pixel, is shifted alike in every frame
-// and leaves the slope alone), and the hazard maps are those of that speed
+// the front celerity from its depth maps must be 1.2 m/s (the bounds of
+// PostFrontCelerity for the fitting radius used; the camera's edge, sampled
+// to a fraction of a pixel, is shifted alike in every frame and leaves the
+// slope alone), and the hazard maps are those of that speed
 // and the depths: max speed = celerity, max u*y = celerity x max depth, the
 // prototype by Froude (x sqrt(30), x 30^1.5) and its RESBA class.
 TEST(LabHazard, OfTheSpreadingDiscWithItsFrontCelerity) {
@@ -256,7 +256,12 @@ TEST(LabHazard, OfTheSpreadingDiscWithItsFrontCelerity) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_damsph("hazard --experiment " + dir + "/depth --scale 30 --no-plots --point 0.15,0 --point 0.9,0");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("front celerity estimated in"), std::string::npos) << r.output;
+  // The fitting radius: the front's travel between frames, 1.2 m/s / 41.388 Hz = 2.9 cm (more than 4 cells).
+  double radius = 0;
+  const auto fitted = r.output.find("fitted within ");
+  ASSERT_NE(fitted, std::string::npos) << r.output;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + fitted, "fitted within %lf", &radius), 1) << r.output;
+  EXPECT_NEAR(radius, s.speed / s.fps, 0.1 * s.speed / s.fps) << r.output;
   const std::string out = dir + "/depth/hazard";
   for (const char* f : {"hazard_envelope.csv", "hazard_model.tif", "hazard_prototype.tif", "points.csv", "celerity.csv",
                         "celerity.tif"})
@@ -265,7 +270,11 @@ TEST(LabHazard, OfTheSpreadingDiscWithItsFrontCelerity) {
   auto c = read_columns(out + "/celerity.csv");
   auto h = read_columns(out + "/hazard_envelope.csv");
   ASSERT_EQ(c["x [m]"].size(), h["x [m]"].size());
-  const double v = s.speed, t_last = (s.frames - 1) / s.fps, margin = 4 * cell;
+  // Bounds: those of PostFrontCelerity for this radius, every cell within
+  // 0.85 cell / R (15 % here), the RMS under 3 % (its bound for 4 cells,
+  // which holds a fortiori for the wider window); cells within a window of
+  // the first and last fronts and of the mask left out.
+  const double v = s.speed, t_last = (s.frames - 1) / s.fps, margin = radius;
   const double r_first = synthetic_radius(s, 0), r_last = synthetic_radius(s, t_last);
   double worst = 0, sum2 = 0;
   std::size_t n = 0, estimated = 0;
@@ -297,8 +306,9 @@ TEST(LabHazard, OfTheSpreadingDiscWithItsFrontCelerity) {
   }
   std::printf("experiment celerity: %zu cells estimated, %zu against the disc's 1.2 m/s: RMS %.2f %%, worst %.2f %%\n",
               estimated, n, 100 * std::sqrt(sum2 / static_cast<double>(n)), 100 * worst);
+  const double worst_bound = 0.85 * cell / radius;
   EXPECT_GT(n, 1000u);
-  EXPECT_LT(worst, 0.21);
+  EXPECT_LT(worst, worst_bound);
   EXPECT_LT(std::sqrt(sum2 / static_cast<double>(n)), 0.03);
   // The table: P1 at the last frame (the nearest to 0.99 s), P2 outside the camera's view.
   auto p = read_columns(out + "/points.csv");
@@ -306,18 +316,18 @@ TEST(LabHazard, OfTheSpreadingDiscWithItsFrontCelerity) {
   EXPECT_NEAR(num(p["time_model [s]"][0]), t_last, 1e-9);
   const double h1 = synthetic_depth(s, 0.15, 0, t_last);
   EXPECT_NEAR(num(p["depth_model [m]"][0]), h1, depth_bound(s.law, s.noise, h1));
-  EXPECT_NEAR(num(p["speed_model [m/s]"][0]), v, 0.21 * v);
+  EXPECT_NEAR(num(p["speed_model [m/s]"][0]), v, worst_bound * v);
   EXPECT_EQ(p["resba"][1], "no estimate");
   // From the fronts of lab fronts instead of the depth maps: the same speed,
   // away from the mask by more: lab fronts cuts a front 2 px (--edge-margin)
   // short of a mask, here at x = 1.2 cm, and the straight segment closing
   // the cut front leaves a strip along the mask that is never wet, which
-  // biases the cells within a fitting radius (2 cm) of it. The fronts add
+  // biases the cells within a fitting radius of it. The fronts add
   // their own position error to the grid's (LabFronts: 0.4 px mean, 1.3 px
   // worst; about 1 mm RMS and 3 mm worst at this camera's 2 to 2.5 mm per
   // pixel): the RMS position error grows from cell / sqrt(12) = 1.4 mm to
   // 1.75 mm and the bound of the RMS with it, 3 % x 1.75 / 1.4 = 3.7 %; the
-  // worst from 2.5 to 5.5 mm, and its bound to 1.70 x 5.5 / 20 = 47 %.
+  // worst from 2.5 to 5.5 mm, and its bound to 1.70 x 5.5 mm / R = 32 %.
   r = run_damsph("lab fronts " + dir + "/frames -c " + dir + "/truth_calibration.yaml --background " + dir +
                  "/background.tif --masks " + dir + "/masks.txt --no-overlays -q -o " + dir + "/fronts");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -339,7 +349,7 @@ TEST(LabHazard, OfTheSpreadingDiscWithItsFrontCelerity) {
   std::printf("experiment celerity from the fronts: %zu cells: RMS %.2f %%, worst %.2f %%\n", n,
               100 * std::sqrt(sum2 / static_cast<double>(n)), 100 * worst);
   EXPECT_GT(n, 1000u);
-  EXPECT_LT(worst, 0.47);
+  EXPECT_LT(worst, 1.70 * 0.0055 / radius);
   EXPECT_LT(std::sqrt(sum2 / static_cast<double>(n)), 0.037);
 }
 

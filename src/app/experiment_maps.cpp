@@ -1,5 +1,6 @@
 #include "app/experiment_maps.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -44,7 +45,7 @@ Raster read_experiment_depth(const ExperimentDepth& e, const MapInstantFile& f) 
 ExperimentFlow experiment_flow(const ExperimentDepth& e, const ExperimentFlowOptions& o) {
   if (!(o.wet_depth > 0)) throw std::invalid_argument("the wet depth must be positive");
   ExperimentFlow f{FrontArrival(e.grid), FrontCelerity{Raster(e.grid), Raster(e.grid), Raster(e.grid), Raster(e.grid)}, 0,
-                   ""};
+                   0, ""};
   // What the camera sees: the cells with a depth in the first map (masks
   // and the frame's border are the same in every frame).
   const Raster first = read_experiment_depth(e, e.instants.front());
@@ -68,7 +69,8 @@ ExperimentFlow experiment_flow(const ExperimentDepth& e, const ExperimentFlowOpt
     }
   }
   for (double t : f.arrival.time().values) f.wet_cells += t != kMapNoData;
-  f.celerity = front_celerity(f.arrival, o.radius > 0 ? o.radius : 4 * e.grid.cell);
+  f.radius = o.radius > 0 ? o.radius : std::max(4 * e.grid.cell, f.arrival.travel());
+  f.celerity = front_celerity(f.arrival, f.radius);
   return f;
 }
 

@@ -33,12 +33,15 @@ Raster read_experiment_depth(const ExperimentDepth& e, const MapInstantFile& f);
 struct ExperimentFlowOptions {
   double wet_depth = 0.001;  // m: a cell is wet above this depth (the depth maps' arrival)
   std::string fronts;        // fronts.csv of `damsph lab fronts`: the wet areas from them instead
-  double radius = 0;         // m: the celerity's fitting radius; 0: 4 cells
+  /// m: the celerity's fitting radius; 0: the front's median travel between
+  /// frames (so that a window spans a front-to-front band), at least 4 cells.
+  double radius = 0;
 };
 
 struct ExperimentFlow {
   FrontArrival arrival;
   FrontCelerity celerity;
+  double radius = 0;          // m: the fitting radius used
   std::size_t wet_cells = 0;  // cells ever wet
   std::string source;         // what the wet areas came from, for messages
 };

@@ -251,9 +251,9 @@ int run_hazard_of_experiment(const HazardOptions& o, const HazardSettings& s) {
     if (u != kMapNoData) speeds.push_back(u);
   std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2), speeds.end());
   std::cout << fmt::format(
-      "damsph hazard: experiment, {} depth maps on a {} x {} grid; arrival from {}; front celerity estimated in {} "
-      "of the {} cells ever wet (median {:.3g} m/s), the others left out; scale 1:{} -> {}\n",
-      e.instants.size(), e.grid.nx, e.grid.ny, flow.source, speeds.size(), flow.wet_cells,
+      "damsph hazard: experiment, {} depth maps on a {} x {} grid; arrival from {}; front celerity (fitted within "
+      "{:.3g} m) estimated in {} of the {} cells ever wet (median {:.3g} m/s), the others left out; scale 1:{} -> {}\n",
+      e.instants.size(), e.grid.nx, e.grid.ny, flow.source, flow.radius, speeds.size(), flow.wet_cells,
       speeds.empty() ? std::nan("") : speeds[speeds.size() / 2], o.scale, target.output_dir);
   return 0;
 }

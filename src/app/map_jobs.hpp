@@ -35,7 +35,7 @@ struct HazardOptions {
   std::string experiment;
   std::string experiment_fronts;    // fronts.csv of `damsph lab fronts`: the arrival from these
   double fps = 41.388;              // the camera's: frame N at N / fps
-  double celerity_radius = 0;       // m: the celerity's fitting radius; 0: 4 cells
+  double celerity_radius = 0;       // m: the celerity's fitting radius; 0: the front's travel per frame, >= 4 cells
   double scale = 1;                 // Froude length scale L (prototype / model)
   std::string debris = "urban";     // Defra debris factor: pasture, woodland, urban
   double defra_top = 2.0;

@@ -65,7 +65,8 @@ void add_map_commands(CLI::App& app, MapCommands& m) {
   m.hazard->add_option("--fps", h.fps, "With --experiment: camera frame rate (Hz), frame N at N / fps (default 41.388)")
       ->check(CLI::PositiveNumber);
   m.hazard->add_option("--celerity-radius", h.celerity_radius,
-                       "With --experiment: radius of the arrival-time plane fit for the celerity (m; default 4 cells)")
+                       "With --experiment: radius of the arrival-time plane fit for the celerity (m; default: the front's "
+                       "median travel between frames, at least 4 cells)")
       ->check(CLI::PositiveNumber);
   m.hazard->add_option("--scale", h.scale, "Froude length scale L = prototype/model (30 for 1:30)")
       ->check(CLI::PositiveNumber);

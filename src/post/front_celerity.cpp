@@ -1,5 +1,6 @@
 #include "post/front_celerity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -47,11 +48,19 @@ void FrontArrival::add(double time, const std::vector<CellState>& state) {
       const double a = std::sqrt(to_reached[k]) - 0.5, b = std::sqrt(to_unreached[k]) - 0.5;
       time_.values[k] = previous_time_ + dt * a / (a + b);
       interpolated_[k] = 1;
+      travel_.push_back((a + b) * g.cell);
     }
   }
   previous_ = state;
   previous_time_ = time;
   ++instants_;
+}
+
+double FrontArrival::travel() const {
+  if (travel_.empty()) return 0;
+  std::vector<double> t = travel_;
+  std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
+  return t[t.size() / 2];
 }
 
 FrontCelerity front_celerity(const FrontArrival& arrival, double radius, int min_cells) {

@@ -29,6 +29,15 @@
 // (at least `min_cells` of them, not all on a line): the smoothing of the
 // estimate. On a field whose second derivatives are constant, a full
 // (symmetric) window gives the exact gradient at its centre.
+//
+// Its error: a and b are each off the true distance by up to half a cell,
+// so T by up to (cell / 2) / c, and the slope of a plane through errors
+// bounded by e over a disc of radius R by at most 1.70 e / R (e sum|x| /
+// sum x^2 with sum|x| / sum x^2 = 16 / (3 pi R)): at most 0.85 cell / R of
+// c (21 % for R = 4 cells). The errors of the cells between two fronts
+// share the fronts' quantisation, so they average out only over windows
+// that span more than one front-to-front band: a radius of at least the
+// front's travel between instants (travel()).
 #pragma once
 
 #include <vector>
@@ -55,10 +64,14 @@ class FrontArrival {
   /// gradient is fitted to.
   const std::vector<char>& interpolated() const { return interpolated_; }
   int instants() const { return instants_; }
+  /// m: the median over the interpolated cells of the front's travel
+  /// between the two instants around their arrival (a + b, in m); 0 if none.
+  double travel() const;
 
  private:
   Raster time_;
   std::vector<char> interpolated_;
+  std::vector<double> travel_;  // m, one per interpolated cell
   std::vector<CellState> previous_;
   double previous_time_ = 0;
   int instants_ = 0;
