@@ -89,13 +89,21 @@ std::vector<std::pair<MapInstantFile, AnalysisInstant>> matched_frames(const Exp
   return out;
 }
 
-void compare_depths(const LabCompareOptions& o) {
+// What the depth comparison collects over the frames, for its files.
+struct DepthComparison {
   std::vector<std::pair<double, double>> points;
+  std::vector<ComparedLine> lines;
+  std::vector<std::vector<std::string>> point_rows, summary_rows;
+  std::string dir;      // OUT/depth
+  std::string matched;  // which frame met which snapshot, for the CSV comments
+};
+
+DepthComparison parse_depth_comparison(const LabCompareOptions& o) {
+  DepthComparison c;
   for (const std::string& p : o.points) {
     const std::vector<double> v = parse_numbers(p, 2, "--point");
-    points.emplace_back(v[0], v[1]);
+    c.points.emplace_back(v[0], v[1]);
   }
-  std::vector<ComparedLine> lines;
   for (const std::string& text : o.lines) {
     ComparedLine l;
     try {
@@ -104,14 +112,94 @@ void compare_depths(const LabCompareOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(fmt::format("--line '{}': {} (give x1,y1,x2,y2[,half_width,step] in m)", text, e.what()));
     }
-    lines.push_back(std::move(l));
+    c.lines.push_back(std::move(l));
   }
+  c.dir = (fs::path(o.output_dir) / "depth").string();
+  c.matched = fmt::format("camera frame N of {} against the snapshot of {} nearest to t = N / {} Hz", o.depth_dir,
+                          o.run_dir, o.fps);
+  return c;
+}
+
+// One frame: the difference map, its summary row, the points' and lines' rows.
+void compare_frame(DepthComparison& c, const LabCompareOptions& o, const ExperimentDepth& x, const MapInstantFile& file,
+                   double model_time, const ColumnSampler& sampler) {
+  const GridSpec& grid = x.grid;
+  const Raster model = column_fields(sampler, grid).depth;
+  const Raster experiment = read_experiment_depth(x, file);
+  const DepthDifference d = depth_difference(experiment, model, o.wet_depth);
+  const std::string n = fmt::format("{}", file.number), t = number(x.time(file)), tm = number(model_time);
+  write_raster_csv((fs::path(c.dir) / fmt::format("difference_{:04d}.csv", file.number)).string(), grid,
+                   {{"experiment_depth", "m", &experiment}, {"model_depth", "m", &model},
+                    {"experiment_minus_model", "m", &d.difference}});
+  c.summary_rows.push_back({n, t, tm, fmt::format("{}", d.compared), fmt::format("{}", d.wet_experiment),
+                            fmt::format("{}", d.wet_model), fmt::format("{}", d.wet_both), number(d.mean),
+                            number(d.rms), number(d.max_abs)});
+  for (const auto& [px, py] : c.points) {
+    const double h = experiment_depth_at(experiment, px, py), m = sampler.at(px, py).depth;
+    c.point_rows.push_back({n, t, tm, number(px), number(py), number(h), number(m), number(h - m)});
+  }
+  for (ComparedLine& l : c.lines) {
+    const std::vector<ProfileValue> values =
+        line_profile(l.stations, [&](double px, double py) { return sampler.at(px, py); });
+    for (std::size_t k = 0; k < l.stations.size(); ++k) {
+      const ProfileStation& st = l.stations[k];
+      const double h = experiment_depth_at(experiment, st);
+      l.rows.push_back({n, t, tm, number(st.s), number(st.x), number(st.y), number(h), number(values[k].depth),
+                        number(h - values[k].depth)});
+    }
+  }
+}
+
+void write_depth_comparison(const DepthComparison& c, const LabCompareOptions& o, const GridSpec& grid) {
+  write_commented_csv((fs::path(c.dir) / "difference.csv").string(),
+                      {fmt::format("damsph lab compare: experiment - model water depth per frame on the experiment's "
+                                   "grid ({} x {} cells of {:.12g} m), in difference_NNNN.csv; cells without an "
+                                   "experiment value, or dry in both (depth <= {:.12g} m), are left out",
+                                   grid.nx, grid.ny, grid.cell, o.wet_depth),
+                       c.matched},
+                      {{"instant", ""}, {"experiment time", "s"}, {"model time", "s"}, {"compared cells", ""},
+                       {"experiment wet cells", ""}, {"model wet cells", ""}, {"wet in both", ""},
+                       {"mean difference", "m"}, {"rms difference", "m"}, {"max abs difference", "m"}},
+                      c.summary_rows);
+  const std::vector<CsvColumn> depths{{"experiment depth", "m"}, {"model depth", "m"}, {"experiment - model", "m"}};
+  if (!c.points.empty()) {
+    std::vector<CsvColumn> columns{{"instant", ""}, {"experiment time", "s"}, {"model time", "s"}, {"x", "m"}, {"y", "m"}};
+    columns.insert(columns.end(), depths.begin(), depths.end());
+    write_commented_csv((fs::path(o.output_dir) / "depth_points.csv").string(),
+                        {"damsph lab compare: water depth at points; experiment: interpolated among its cells, "
+                         "model: the column depth at the point (as damsph depth)",
+                         c.matched},
+                        columns, c.point_rows);
+  }
+  if (c.lines.empty()) return;
+  std::vector<std::vector<std::string>> table;
+  for (std::size_t k = 0; k < c.lines.size(); ++k) {
+    const LineSpec& l = c.lines[k].spec;
+    table.push_back({fmt::format("{}", k + 1), number(l.x1), number(l.y1), number(l.x2), number(l.y2),
+                     number(l.half_width), number(l.step)});
+    std::vector<CsvColumn> columns{{"instant", ""}, {"experiment time", "s"}, {"model time", "s"},
+                                   {"s", "m"},       {"x", "m"},               {"y", "m"}};
+    columns.insert(columns.end(), depths.begin(), depths.end());
+    write_commented_csv((fs::path(c.dir) / fmt::format("line_{}.csv", k + 1)).string(),
+                        {fmt::format("damsph lab compare: line {} from ({}, {}) to ({}, {}) m, stations every {} m (s "
+                                     "along the line), each the mean over a band of half-width {} m for experiment "
+                                     "and model alike",
+                                     k + 1, l.x1, l.y1, l.x2, l.y2, l.step, l.half_width),
+                         c.matched},
+                        columns, c.lines[k].rows);
+  }
+  write_commented_csv((fs::path(c.dir) / "lines.csv").string(), {"damsph lab compare: the lines of line_K.csv"},
+                      {{"line", ""}, {"x1", "m"}, {"y1", "m"}, {"x2", "m"}, {"y2", "m"}, {"half_width", "m"}, {"step", "m"}},
+                      table);
+}
+
+void compare_depths(const LabCompareOptions& o) {
+  DepthComparison c = parse_depth_comparison(o);  // bad points and lines before any work
   const ExperimentDepth x = open_experiment_depth(o.depth_dir, o.fps);
   const GridSpec& grid = x.grid;
-  const std::string dir = (fs::path(o.output_dir) / "depth").string();
   MapInput input;
   input.run_dir = o.run_dir;
-  input.output_dir = dir;
+  input.output_dir = c.dir;
   input.overwrite = true;
   input.grid = {grid.x0, grid.y0, grid.x0 + grid.nx * grid.cell, grid.y0 + grid.ny * grid.cell, grid.cell};
   const MapRun run = open_map_run(input, "depth");
@@ -122,8 +210,6 @@ void compare_depths(const LabCompareOptions& o) {
   column.y_min = grid.y0;
   column.x_max = grid.x0 + grid.nx * grid.cell;
   column.y_max = grid.y0 + grid.ny * grid.cell;
-
-  std::vector<std::vector<std::string>> point_rows, summary_rows;
   std::size_t loaded = static_cast<std::size_t>(-1);
   SnapshotData snapshot;
   const auto frames = matched_frames(x, run.snapshots);
@@ -133,80 +219,14 @@ void compare_depths(const LabCompareOptions& o) {
       snapshot = read_snapshot(e.path);
       loaded = instant.snapshot;
     }
-    const ColumnSampler sampler(snapshot, run.constants, column);
-    const Raster model = column_fields(sampler, grid).depth;
-    const Raster experiment = read_experiment_depth(x, file);
-    const DepthDifference d = depth_difference(experiment, model, o.wet_depth);
-    const double t = x.time(file);
-    write_raster_csv((fs::path(dir) / fmt::format("difference_{:04d}.csv", file.number)).string(), grid,
-                     {{"experiment_depth", "m", &experiment}, {"model_depth", "m", &model},
-                      {"experiment_minus_model", "m", &d.difference}});
-    summary_rows.push_back({fmt::format("{}", file.number), number(t), number(e.time), fmt::format("{}", d.compared),
-                            fmt::format("{}", d.wet_experiment), fmt::format("{}", d.wet_model),
-                            fmt::format("{}", d.wet_both), number(d.mean), number(d.rms), number(d.max_abs)});
-    for (const auto& [px, py] : points) {
-      const double h = experiment_depth_at(experiment, px, py), m = sampler.at(px, py).depth;
-      point_rows.push_back({fmt::format("{}", file.number), number(t), number(e.time), number(px), number(py),
-                            number(h), number(m), number(h - m)});
-    }
-    for (ComparedLine& l : lines) {
-      const std::vector<ProfileValue> values =
-          line_profile(l.stations, [&](double px, double py) { return sampler.at(px, py); });
-      for (std::size_t k = 0; k < l.stations.size(); ++k) {
-        const ProfileStation& st = l.stations[k];
-        const double h = experiment_depth_at(experiment, st);
-        l.rows.push_back({fmt::format("{}", file.number), number(t), number(e.time), number(st.s), number(st.x),
-                          number(st.y), number(h), number(values[k].depth), number(h - values[k].depth)});
-      }
-    }
+    compare_frame(c, o, x, file, e.time, ColumnSampler(snapshot, run.constants, column));
   }
-  const std::string matched = fmt::format("camera frame N of {} against the snapshot of {} nearest to t = N / {} Hz",
-                                          o.depth_dir, o.run_dir, o.fps);
-  write_commented_csv((fs::path(dir) / "difference.csv").string(),
-                      {"damsph lab compare: experiment - model water depth per frame on the experiment's grid (" +
-                           fmt::format("{} x {} cells of {:.12g} m", grid.nx, grid.ny, grid.cell) +
-                           "), in difference_NNNN.csv; cells without an experiment value, or dry in both (depth <= " +
-                           fmt::format("{:.12g} m", o.wet_depth) + "), are left out",
-                       matched},
-                      {{"instant", ""}, {"experiment time", "s"}, {"model time", "s"}, {"compared cells", ""},
-                       {"experiment wet cells", ""}, {"model wet cells", ""}, {"wet in both", ""},
-                       {"mean difference", "m"}, {"rms difference", "m"}, {"max abs difference", "m"}},
-                      summary_rows);
-  const std::vector<CsvColumn> depth_columns{{"experiment depth", "m"}, {"model depth", "m"}, {"experiment - model", "m"}};
-  if (!points.empty()) {
-    std::vector<CsvColumn> c{{"instant", ""}, {"experiment time", "s"}, {"model time", "s"}, {"x", "m"}, {"y", "m"}};
-    c.insert(c.end(), depth_columns.begin(), depth_columns.end());
-    write_commented_csv((fs::path(o.output_dir) / "depth_points.csv").string(),
-                        {"damsph lab compare: water depth at points; experiment: interpolated among its cells, "
-                         "model: the column depth at the point (as damsph depth)",
-                         matched},
-                        c, point_rows);
-  }
-  if (!lines.empty()) {
-    std::vector<std::vector<std::string>> table;
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-      const LineSpec& l = lines[k].spec;
-      table.push_back({fmt::format("{}", k + 1), number(l.x1), number(l.y1), number(l.x2), number(l.y2),
-                       number(l.half_width), number(l.step)});
-      std::vector<CsvColumn> c{{"instant", ""}, {"experiment time", "s"}, {"model time", "s"}, {"s", "m"}, {"x", "m"}, {"y", "m"}};
-      c.insert(c.end(), depth_columns.begin(), depth_columns.end());
-      write_commented_csv(
-          (fs::path(dir) / fmt::format("line_{}.csv", k + 1)).string(),
-          {fmt::format("damsph lab compare: line {} from ({}, {}) to ({}, {}) m, stations every {} m (s along the "
-                       "line), each the mean over a band of half-width {} m for experiment and model alike",
-                       k + 1, l.x1, l.y1, l.x2, l.y2, l.step, l.half_width),
-           matched},
-          c, lines[k].rows);
-    }
-    write_commented_csv((fs::path(dir) / "lines.csv").string(), {"damsph lab compare: the lines of line_K.csv"},
-                        {{"line", ""}, {"x1", "m"}, {"y1", "m"}, {"x2", "m"}, {"y2", "m"}, {"half_width", "m"}, {"step", "m"}},
-                        table);
-  }
-  if (o.plot && !run_plot_script("lab compare", "plot_lab_compare.py", {dir}))
+  write_depth_comparison(c, o, grid);
+  if (o.plot && !run_plot_script("lab compare", "plot_lab_compare.py", {c.dir}))
     std::cerr << "damsph lab compare: the CSV files are complete; the figures can be drawn later with: "
-                 "/usr/bin/python3 scripts/plot_lab_compare.py " << dir << "\n";
+                 "/usr/bin/python3 scripts/plot_lab_compare.py " << c.dir << "\n";
   std::cout << fmt::format("damsph lab compare: depths over {} frames on {} x {} cells, {} points, {} lines -> {}\n",
-                           frames.size(), grid.nx, grid.ny, points.size(), lines.size(), dir);
+                           frames.size(), grid.nx, grid.ny, c.points.size(), c.lines.size(), c.dir);
 }
 
 int run(const LabCompareOptions& o) {

@@ -196,6 +196,56 @@ double synthetic_depth(const SyntheticSetup& s, double x, double y, double t) {
   return s.h_edge + (s.h0 - s.h_edge) * (1 - q * q);
 }
 
+namespace {
+
+// The text files of the scene: ground points, masks, the truth (the camera
+// as a calibration file, and the disc or the maps of the frames). Returns
+// the number of files.
+int write_scene_files(const std::string& folder, const SyntheticSetup& s, const Camera& c, const Calibration& truth,
+                      const SyntheticFlood* flood) {
+  int files = 0;
+  // Ground points: a grid of marks on the floor, projected with the lens.
+  {
+    std::ofstream g(fs::path(folder) / "ground_points.txt");
+    g << "# u v (raw px)  x y (m): marks on the floor\n";
+    std::vector<cv::Point3d> marks;
+    for (double x : {0.1, 0.45, 0.8})
+      for (double y : {-0.35, 0.0, 0.35}) marks.push_back(in_view(s, x, y));
+    std::vector<cv::Point2d> px;
+    cv::projectPoints(marks, rotation_vector(c.r), c.t, c.k, c.dist, px);
+    for (std::size_t i = 0; i < marks.size(); ++i)
+      g << cv::format("%.4f %.4f %.4f %.4f\n", px[i].x, px[i].y, marks[i].x, marks[i].y);
+    ++files;
+  }
+  {
+    std::ofstream m(fs::path(folder) / "masks.txt");
+    if (flood) {
+      m << "# none: the depth maps of a simulation have no wall to hide\n";
+    } else {
+      m << "# the reservoir's wall and gate (x < 0), in metres on the floor\n";
+      m << cv::format("world %.3f %.3f  0 %.3f  0 %.3f  %.3f %.3f\n", -0.1, -s.wall_half_width - 0.05,
+                      -s.wall_half_width - 0.05, s.wall_half_width + 0.05, -0.1, s.wall_half_width + 0.05);
+    }
+    ++files;
+  }
+  {
+    // The truth: the camera as a calibration file, and the disc.
+    write_calibration((fs::path(folder) / "truth_calibration.yaml").string(), truth);
+    std::ofstream disc(fs::path(folder) / "truth.txt");
+    if (flood) {
+      disc << "# the frames rendered from depth maps: frame k, the map it shows\n";
+      for (std::size_t k = 0; k < flood->depth.size(); ++k)
+        disc << "frame " << k << " " << (k < flood->sources.size() ? flood->sources[k] : std::string("?")) << "\n";
+    } else disc << cv::format("# the synthetic disc: R(t) = r0 + speed t; h = h_edge + (h0 - h_edge)(1 - (r/R)^2)\n"
+                       "fps %.6g\nr0 %.6g\nspeed %.6g\nh0 %.6g\nh_edge %.6g\nnoise %.6g\n",
+                       s.fps, s.r0, s.speed, s.h0, s.h_edge, s.noise);
+    files += 2;
+  }
+  return files;
+}
+
+}  // namespace
+
 int write_synthetic(const std::string& folder, const SyntheticSetup& s, const SyntheticFlood* flood) {
   const Camera c = camera_of(s);
   const Calibration truth = synthetic_camera(s);
@@ -219,41 +269,7 @@ int write_synthetic(const std::string& folder, const SyntheticSetup& s, const Sy
     write_image((fs::path(folder) / "chessboard" / cv::format("board_%02d.png", k)).string(), render_board(s, c, r, t));
     ++files;
   }
-  // Ground points: a grid of marks on the floor, projected with the lens.
-  {
-    std::ofstream g(fs::path(folder) / "ground_points.txt");
-    g << "# u v (raw px)  x y (m): marks on the floor\n";
-    std::vector<cv::Point3d> marks;
-    for (double x : {0.1, 0.45, 0.8})
-      for (double y : {-0.35, 0.0, 0.35}) marks.push_back(in_view(s, x, y));
-    std::vector<cv::Point2d> px;
-    cv::projectPoints(marks, rotation_vector(c.r), c.t, c.k, c.dist, px);
-    for (std::size_t i = 0; i < marks.size(); ++i)
-      g << cv::format("%.4f %.4f %.4f %.4f\n", px[i].x, px[i].y, marks[i].x, marks[i].y);
-    ++files;
-  }
-  {
-    std::ofstream m(fs::path(folder) / "masks.txt");
-    if (flood) m << "# none: the depth maps of a simulation have no wall to hide\n";
-    else m << "# the reservoir's wall and gate (x < 0), in metres on the floor\n";
-    if (!flood) m << cv::format("world %.3f %.3f  0 %.3f  0 %.3f  %.3f %.3f\n", -0.1, -s.wall_half_width - 0.05,
-                    -s.wall_half_width - 0.05, s.wall_half_width + 0.05, -0.1, s.wall_half_width + 0.05);
-    ++files;
-  }
-  {
-    // The truth: the camera as a calibration file, and the disc.
-    Calibration t = truth;
-    write_calibration((fs::path(folder) / "truth_calibration.yaml").string(), t);
-    std::ofstream disc(fs::path(folder) / "truth.txt");
-    if (flood) {
-      disc << "# the frames rendered from depth maps: frame k, the map it shows\n";
-      for (std::size_t k = 0; k < flood->depth.size(); ++k)
-        disc << "frame " << k << " " << (k < flood->sources.size() ? flood->sources[k] : std::string("?")) << "\n";
-    } else disc << cv::format("# the synthetic disc: R(t) = r0 + speed t; h = h_edge + (h0 - h_edge)(1 - (r/R)^2)\n"
-                       "fps %.6g\nr0 %.6g\nspeed %.6g\nh0 %.6g\nh_edge %.6g\nnoise %.6g\n",
-                       s.fps, s.r0, s.speed, s.h0, s.h_edge, s.noise);
-    files += 2;
-  }
+  files += write_scene_files(folder, s, c, truth, flood);
   // World (x, y) of every raw pixel centre.
   const cv::Mat ray = rays(c, s.width, s.height, 0, 0);
   cv::Mat world(s.height, s.width, CV_64FC2);

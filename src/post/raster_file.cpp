@@ -87,13 +87,18 @@ std::vector<double> distinct(std::vector<double> v) {
   return out;
 }
 
-RasterFile read_csv_raster(const std::string& path) {
-  const std::string text = post_impl::read_text_file(path);
-  RasterFile f;
-  f.path = path;
+// The rows of a map CSV: the header's names after x and y, each row's centre,
+// values and line.
+struct CsvRows {
+  std::vector<std::string> names;
   std::vector<std::array<double, 2>> centres;
   std::vector<std::vector<double>> values;  // per column
   std::vector<int> line_of;
+};
+
+CsvRows parse_csv_rows(const std::string& path) {
+  const std::string text = post_impl::read_text_file(path);
+  CsvRows r;
   bool have_header = false;
   std::size_t at = 0;
   int number = 0;
@@ -111,14 +116,13 @@ RasterFile read_csv_raster(const std::string& path) {
         throw IoError(fmt::format("{}:{}: the header must start with 'x [m],y [m]' and name at least one map "
                                   "(the form damsph depth writes); it is '{}'",
                                   path, number, line));
-      f.names.assign(cells.begin() + 2, cells.end());
-      values.resize(f.names.size());
+      r.names.assign(cells.begin() + 2, cells.end());
+      r.values.resize(r.names.size());
       have_header = true;
       continue;
     }
-    if (cells.size() != f.names.size() + 2)
-      throw IoError(fmt::format("{}:{}: {} cells; the header has {}", path, number, cells.size(),
-                                f.names.size() + 2));
+    if (cells.size() != r.names.size() + 2)
+      throw IoError(fmt::format("{}:{}: {} cells; the header has {}", path, number, cells.size(), r.names.size() + 2));
     double v[2] = {0, 0};
     for (std::size_t c = 0; c < cells.size(); ++c) {
       char* stop = nullptr;
@@ -126,24 +130,32 @@ RasterFile read_csv_raster(const std::string& path) {
       if (cells[c].empty() || *stop != '\0')
         throw IoError(fmt::format("{}:{}: column {} is '{}', not a number", path, number, c + 1, cells[c]));
       if (c < 2) v[c] = x;
-      else values[c - 2].push_back(x);
+      else r.values[c - 2].push_back(x);
     }
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
       throw IoError(fmt::format("{}:{}: the cell centre must be finite", path, number));
-    centres.push_back({v[0], v[1]});
-    line_of.push_back(number);
+    r.centres.push_back({v[0], v[1]});
+    r.line_of.push_back(number);
   }
   if (!have_header) throw IoError(fmt::format("{}: no header line: not a map of damsph", path));
-  if (centres.empty()) throw IoError(fmt::format("{}: no cells", path));
+  if (r.centres.empty()) throw IoError(fmt::format("{}: no cells", path));
+  return r;
+}
+
+RasterFile read_csv_raster(const std::string& path) {
+  const CsvRows rows = parse_csv_rows(path);
+  RasterFile f;
+  f.path = path;
+  f.names = rows.names;
   std::vector<double> xs, ys;
-  for (const auto& c : centres) {
+  for (const auto& c : rows.centres) {
     xs.push_back(c[0]);
     ys.push_back(c[1]);
   }
   xs = distinct(xs);
   ys = distinct(ys);
   const double cx = spacing_of(xs), cy = spacing_of(ys);
-  double cell = cx > 0 && cy > 0 ? std::min(cx, cy) : cx > 0 ? cx : cy;
+  const double cell = cx > 0 && cy > 0 ? std::min(cx, cy) : cx > 0 ? cx : cy;
   if (cx > 0 && cy > 0 && !multiple_of(std::max(cx, cy), cell))
     throw IoError(fmt::format("{}: the cells are {} m apart in x but {} m in y; a map has square cells", path, cx, cy));
   if (!(cell > 0)) throw IoError(fmt::format("{}: one cell only; its size cannot be told", path));
@@ -158,17 +170,18 @@ RasterFile read_csv_raster(const std::string& path) {
   if (g.size() > 200'000'000) throw IoError(fmt::format("{}: a grid of {} x {} cells is too large", path, g.nx, g.ny));
   for (std::size_t c = 0; c < f.names.size(); ++c) f.bands.emplace_back(g, kMapNoData);
   std::vector<char> seen(g.size(), 0);
-  for (std::size_t k = 0; k < centres.size(); ++k) {
-    const double fx = (centres[k][0] - xs.front()) / cell, fy = (centres[k][1] - ys.front()) / cell;
+  for (std::size_t k = 0; k < rows.centres.size(); ++k) {
+    const auto& p = rows.centres[k];
+    const double fx = (p[0] - xs.front()) / cell, fy = (p[1] - ys.front()) / cell;
     const long ix = std::lround(fx), iy = std::lround(fy);
     if (std::abs(fx - static_cast<double>(ix)) > 1e-6 || std::abs(fy - static_cast<double>(iy)) > 1e-6)
       throw IoError(fmt::format("{}:{}: the centre ({}, {}) is off the grid of {} m cells that the other rows make",
-                                path, line_of[k], centres[k][0], centres[k][1], cell));
-    const std::size_t at_cell = static_cast<std::size_t>(iy) * g.nx + static_cast<std::size_t>(ix);
-    if (seen[at_cell]) throw IoError(fmt::format("{}:{}: the cell at ({}, {}) is given twice", path, line_of[k],
-                                                 centres[k][0], centres[k][1]));
-    seen[at_cell] = 1;
-    for (std::size_t c = 0; c < f.names.size(); ++c) f.bands[c].values[at_cell] = values[c][k];
+                                path, rows.line_of[k], p[0], p[1], g.cell));
+    const std::size_t at = static_cast<std::size_t>(iy) * g.nx + static_cast<std::size_t>(ix);
+    if (seen[at])
+      throw IoError(fmt::format("{}:{}: the cell at ({}, {}) is given twice", path, rows.line_of[k], p[0], p[1]));
+    seen[at] = 1;
+    for (std::size_t c = 0; c < f.names.size(); ++c) f.bands[c].values[at] = rows.values[c][k];
   }
   return f;
 }
