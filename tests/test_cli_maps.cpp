@@ -173,6 +173,70 @@ TEST_F(CliMaps, MapsLeaveTheFarSideOfAWallDry) {
   EXPECT_GT(beyond, 10);
 }
 
+TEST_F(CliMaps, HazardPointEnvelopesAndAreasPerClassAgreeWithTheMaps) {
+  const auto r = run_damsph("hazard " + path("run") + grid +
+                            " --scale 30 --point 0.11,0.11 --point 0.51,0.11 --point 0.71,0.11 --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string out = path("run") + "/hazard";
+  const Csv p = read_csv(out + "/points_envelope.csv");
+  EXPECT_EQ(p.header,
+            "point,x_model [m],y_model [m],x_prototype [m],y_prototype [m],arrival_time_model [s],"
+            "arrival_time_prototype [s],max_depth_model [m],max_speed_model [m/s],"
+            "max_unit_discharge_model [m2/s],max_depth_prototype [m],max_speed_prototype [m/s],"
+            "max_unit_discharge_prototype [m2/s],defra_hazard_rating [-],resba,clausen_clark,arr2019,"
+            "defra,swiss,risk_index [-]");
+  ASSERT_EQ(p.rows.size(), 3u);
+  // The points are cell centres of the grid: the maps' envelope rows there.
+  const Csv env = read_csv(out + "/hazard_envelope.csv");
+  ASSERT_EQ(env.rows.size(), 400u);
+  const std::size_t cell[] = {5 * 40 + 5, 5 * 40 + 25, 5 * 40 + 35};
+  for (int k = 0; k < 2; ++k) {
+    const auto& e = env.rows[cell[k]];
+    SCOPED_TRACE(k);
+    // (The same sums at the same place; the point's coordinate and the
+    // cell centre may differ in the last bit.)
+    auto same = [](const std::string& a, const std::string& b) {
+      EXPECT_NEAR(std::stod(a), std::stod(b), 1e-9 * std::abs(std::stod(b))) << a << " vs " << b;
+    };
+    EXPECT_EQ(p.rows[k][5], e[5]);  // arrival, model: a snapshot's time
+    same(p.rows[k][6], e[9]);       // arrival, prototype
+    same(p.rows[k][7], e[2]);       // max depth, model
+    same(p.rows[k][8], e[3]);       // max speed, model
+    same(p.rows[k][12], e[8]);      // max u*y, prototype
+    EXPECT_EQ(p.rows[k][16], "H" + e[13]);  // ARR class
+  }
+  EXPECT_EQ(std::stod(p.rows[0][5]), 0.0);  // under the sheet from the start
+  EXPECT_EQ(std::stod(p.rows[1][5]), 0.2);  // reached at the third snapshot
+  EXPECT_EQ(p.rows[0][14], "V70");          // 0.02 m at 1 m/s: 3.3 m2/s at 1:30
+  EXPECT_EQ(std::stod(p.rows[2][5]), -9999);  // never reached
+  EXPECT_EQ(p.rows[2][14], "dry");
+  EXPECT_EQ(p.rows[2][18], "dry");
+  // Areas: each class's cells counted again from the map's class columns.
+  const Csv a = read_csv(out + "/areas.csv");
+  EXPECT_EQ(a.header, "scheme,class,code [-],cells [-],area_model [m2],area_prototype [m2]");
+  const std::map<std::string, std::size_t> column{
+      {"resba", 11}, {"clausen_clark", 12}, {"arr2019", 13}, {"defra", 14}, {"swiss", 15}};
+  std::size_t wet = 0;
+  for (const auto& e : env.rows) wet += e[5] != "-9999";
+  EXPECT_GT(wet, 200u);  // about 30 x 10 cells
+  ASSERT_EQ(a.rows.size(), 21u);
+  std::map<std::string, std::size_t> sum;
+  for (const auto& row : a.rows) {
+    SCOPED_TRACE(row[0] + " " + row[1]);
+    std::size_t n = 0;
+    if (row[0] == "wetted") {
+      n = wet;
+    } else {
+      for (const auto& e : env.rows) n += e[column.at(row[0])] == row[2];
+      sum[row[0]] += n;
+    }
+    EXPECT_EQ(std::stoul(row[3]), n);
+    EXPECT_NEAR(std::stod(row[4]), 0.0004 * static_cast<double>(n), 1e-15);
+    EXPECT_NEAR(std::stod(row[5]), 900 * 0.0004 * static_cast<double>(n), 1e-12);
+  }
+  for (const auto& [scheme, n] : sum) EXPECT_EQ(n, wet) << scheme;
+}
+
 TEST_F(CliMaps, HazardDrawsPngMapsWhenPythonIsThere) {
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
   const auto r = run_damsph("hazard " + path("run") + grid + " --scale 30 -o " + path("h"));

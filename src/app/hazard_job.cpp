@@ -1,6 +1,7 @@
 // `damsph hazard`: vulnerability u*y and hazard classes in the model and,
 // by Froude similarity, in the prototype; envelopes as CSV, GeoTIFF and PNG;
 // a table at points (the thesis' Tables 6.3 to 6.5).
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "io/csv_writer.hpp"
 #include "io/geotiff.hpp"
 #include "post/hazard_maps.hpp"
+#include "post/hazard_summary.hpp"
 
 
 namespace damsph {
@@ -88,9 +90,12 @@ void write_geotiffs(const MapRun& run, const HazardOptions& o, const HazardEnvel
 }
 
 // The thesis' points (section 6.3): the breach axis at x = 0.30 ... 1.00 m.
-std::vector<std::vector<double>> table_points(const HazardOptions& o) {
-  std::vector<std::vector<double>> out;
-  for (const std::string& t : o.points) out.push_back(parse_numbers(t, 2, "--point"));
+std::vector<std::array<double, 2>> table_points(const HazardOptions& o) {
+  std::vector<std::array<double, 2>> out;
+  for (const std::string& t : o.points) {
+    const std::vector<double> xy = parse_numbers(t, 2, "--point");
+    out.push_back({xy[0], xy[1]});
+  }
   if (o.points.empty())
     for (double x : {0.30, 0.50, 0.70, 0.90, 1.00}) out.push_back({x, 0.0});
   return out;
@@ -128,6 +133,47 @@ void write_point_table(const MapRun& run, const HazardOptions& o, const HazardSe
   });
 }
 
+// The same points over every instant: maxima, arrival and their classes.
+void write_point_envelope(const MapRun& run, const HazardOptions& o, const PointEnvelope& points) {
+  const double ox = o.origin.empty() ? 0 : o.origin[0], oy = o.origin.empty() ? 0 : o.origin[1];
+  write_through_temporary((fs::path(run.output_dir) / "points_envelope.csv").string(), [&](const std::string& tmp) {
+    CsvWriter csv(tmp, {{"point", ""}, {"x_model", "m"}, {"y_model", "m"}, {"x_prototype", "m"},
+                        {"y_prototype", "m"}, {"arrival_time_model", "s"}, {"arrival_time_prototype", "s"},
+                        {"max_depth_model", "m"}, {"max_speed_model", "m/s"},
+                        {"max_unit_discharge_model", "m2/s"}, {"max_depth_prototype", "m"},
+                        {"max_speed_prototype", "m/s"}, {"max_unit_discharge_prototype", "m2/s"},
+                        {"defra_hazard_rating", "-"}, {"resba", ""}, {"clausen_clark", ""},
+                        {"arr2019", ""}, {"defra", ""}, {"swiss", ""}, {"risk_index", "-"}});
+    auto num = [](double x) { return fmt::format("{}", x); };
+    int k = 0;
+    for (const PointEnvelope::Row& r : points.rows()) {
+      const HazardPoint& p = r.prototype;
+      const std::string none = num(kMapNoData);
+      auto wet = [&](const std::string& text) { return r.wet ? text : std::string("dry"); };
+      csv.row(std::vector<std::string>{
+          fmt::format("P{}", ++k), num(r.x), num(r.y), num(ox + o.scale * r.x), num(oy + o.scale * r.y),
+          r.wet ? num(r.arrival_time) : none, r.wet ? num(r.arrival_time_prototype) : none,
+          num(r.max_depth), num(r.max_speed), num(r.max_unit_discharge),
+          r.wet ? num(p.depth) : none, r.wet ? num(p.speed) : none, r.wet ? num(p.unit_discharge) : none,
+          r.wet ? num(p.hazard_rating) : none, wet(resba_name(p.resba)),
+          wet(clausen_clark_name(p.clausen_clark)), wet(fmt::format("H{}", p.arr2019)),
+          wet(defra_class_name(p.defra)), wet(swiss_intensity_name(p.swiss)),
+          r.wet && p.risk != kMapNoData ? num(p.risk) : ""});
+    }
+  });
+}
+
+// The wetted area of each class of each convention.
+void write_areas(const MapRun& run, const HazardSettings& s, const HazardEnvelope::Maps& m) {
+  write_through_temporary((fs::path(run.output_dir) / "areas.csv").string(), [&](const std::string& tmp) {
+    CsvWriter csv(tmp, {{"scheme", ""}, {"class", ""}, {"code", "-"}, {"cells", "-"},
+                        {"area_model", "m2"}, {"area_prototype", "m2"}});
+    for (const ClassArea& a : class_areas(m, s.scale))
+      csv.row(std::vector<std::string>{a.scheme, a.name, std::to_string(a.code), std::to_string(a.cells),
+                                       fmt::format("{}", a.area_model), fmt::format("{}", a.area_prototype)});
+  });
+}
+
 // PNG maps by scripts/plot_hazard.py: a missing or failing Python is a
 // warning, never a failure of the maps already written.
 void plot(const std::string& output_dir) {
@@ -141,14 +187,18 @@ int run_hazard(const HazardOptions& o) {
   table_points(o);  // bad points are an error before the maps are computed
   const MapRun run = open_map_run(o.input, "hazard");
   HazardEnvelope h(run.grid, run.wet_depth, s);
+  PointEnvelope points(table_points(o), run.wet_depth, s);
   for (const SnapshotEntry& e : run.snapshots) {
-    const SnapshotData snap = read_snapshot(e.path);
-    h.add(e.time, column_fields(snap, run.constants, run.grid, run.column));
+    const ColumnSampler sampler(read_snapshot(e.path), run.constants, run.column);
+    h.add(e.time, column_fields(sampler, run.grid));
+    points.add(e.time, sampler);
   }
   const HazardEnvelope::Maps m = h.maps();
   write_envelope_csv(run, h, m);
   write_geotiffs(run, o, h, m);
   write_point_table(run, o, s);
+  write_point_envelope(run, o, points);
+  write_areas(run, s, m);
   if (o.plots) plot(run.output_dir);
   std::cout << fmt::format("damsph hazard: {} snapshots on a {} x {} grid, scale 1:{} -> {}\n",
                            run.snapshots.size(), run.grid.nx, run.grid.ny, o.scale, run.output_dir);
