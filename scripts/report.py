@@ -1,16 +1,23 @@
 #!/usr/bin/python3
-"""One self-contained HTML page for a damsph run: the case, the run summary,
-gauge plots, discharge, wave fronts, sectors and the depth/hazard maps that the
-analyses of `damsph` wrote into the run folder. Pictures are embedded (base64),
-so the page can be mailed or archived alone.
+"""One self-contained HTML page for a damsph run. It opens with a summary
+(the run, the water released through the breach, the points of interest,
+the wetted area per hazard class), every number a link to the CSV it comes
+from; then the flood animated, the hazard maps and the wave fronts cropped
+to where the water went, the discharge, gauges, sectors, and the case and
+run in detail. Pictures are embedded (base64), so the page can be mailed or
+archived alone; the CSV links are relative, so they work beside the run
+folder.
 
 Usage: scripts/report.py RUN_DIR [OUT.html]      (default RUN_DIR/report.html)
 
+It also writes the summary as OUT_summary.csv (beside OUT.html; columns
+quantity, value, unit, source, text: the number at full precision, its unit,
+the CSV it comes from relative to RUN_DIR, and the text the page shows).
+
 It only presents what exists: a section whose files are absent says which
-command makes them. CSV files are damsph's: '#' comment lines, a header whose
-names carry units in brackets ("time [s]").
+command makes them. A file that is there but not as damsph writes it is an
+error (exit status 3) naming the file.
 """
-import base64
 import csv
 import glob
 import html
@@ -25,168 +32,358 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_io import NODATA, BadInput, Table, numeric_or_none, read_csv  # noqa: E402
+from report_figures import (Geometry, embed, embed_bytes, flood_animation, front_grid,  # noqa: E402
+                            hazard_crop, hazard_maps)
 
-def read_csv(path):
-    """(header, rows) of a damsph CSV; rows as lists of strings."""
-    with open(path, newline="") as f:
-        lines = [ln for ln in f if not ln.startswith("#") and ln.strip()]
-    reader = csv.reader(lines)
-    header = next(reader, [])
-    return header, [r for r in reader]
-
-
-def numeric_columns(header, rows):
-    """{name: float array} of the columns that parse as numbers."""
-    cols = {}
-    for k, name in enumerate(header):
-        try:
-            cols[name] = np.array([float(r[k]) if r[k] != "" else np.nan for r in rows])
-        except (ValueError, IndexError):
-            pass
-    return cols
+EXIT_BAD_INPUT = 3
+SCHEMES = [("resba", "RESBA"), ("clausen_clark", "Clausen & Clark"), ("arr2019", "ARR 2019"),
+           ("defra", "Defra"), ("swiss", "Swiss")]
 
 
-def figure_html(fig, caption):
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
-    plt.close(fig)
-    data = base64.b64encode(buf.getvalue()).decode("ascii")
-    return (f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(caption)}">'
-            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+def fmt(v):
+    """A number as the page shows it: three significant digits, thousands
+    grouped, no exponent between 0.001 and 10^6."""
+    if v == 0:
+        return "0"
+    a = abs(v)
+    if a >= 1000:
+        return f"{v:,.0f}"
+    if a >= 0.001:
+        return f"{v:.3g}"
+    return f"{v:.2e}"
 
 
-def png_html(path, caption):
+# --- the summary --------------------------------------------------------------------------------
+
+class Summary:
+    """The numbers of the summary, each with its unit and source CSV: the page
+    shows them as links, OUT_summary.csv lists them for machines (and tests)."""
+
+    def __init__(self, run, html_dir):
+        self.run, self.html_dir = run, html_dir
+        self.rows = []
+
+    def add(self, quantity, value, unit, source, text=None):
+        """Records a quantity and returns its HTML: the text, a link to the source."""
+        if text is None:
+            text = fmt(value) if isinstance(value, float) else f"{value:,}" if isinstance(value, int) else str(value)
+        self.rows.append({"quantity": quantity, "value": value, "unit": unit, "source": source, "text": text})
+        href = os.path.relpath(os.path.join(self.run, source), self.html_dir)
+        return (f'<a class=n data-q="{html.escape(quantity)}" href="{html.escape(href)}">'
+                f"{html.escape(text)}</a>")
+
+    def write(self, path):
+        tmp = path + f".tmp.{os.getpid()}"
+        with open(tmp, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["quantity", "value", "unit", "source", "text"])
+            for r in self.rows:
+                v = r["value"]
+                w.writerow([r["quantity"], repr(v) if isinstance(v, float) else v, r["unit"], r["source"], r["text"]])
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+
+
+def table(header, rows):
+    out = ["<table><tr>" + "".join(f"<th>{h}</th>" for h in header) + "</tr>"]
+    out += ["<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows]
+    return "\n".join(out) + "</table>"
+
+
+def wall_time(wall):
+    """Seconds of all sessions: steps.csv's wall clock restarts at each resume."""
+    if len(wall) == 0:
+        return 0.0
+    total, last = 0.0, wall[0]
+    for w in wall[1:]:
+        if w < last:
+            total += last
+        last = w
+    return float(total + last)
+
+
+def summary_run(run, s, header):
+    items = []
+    if header is not None:
+        items.append(f"<b>{html.escape(str(header['case_name']))}</b>, {int(header['dimension'])}D")
+    resolved = os.path.join(run, "resolved.txt")
+    if os.path.exists(resolved):
+        with open(resolved) as f:
+            dp = next((ln.split("=", 1)[1].strip() for ln in f if ln.split("=")[0].strip() == "dp"), None)
+        if dp is not None:
+            try:
+                items.append("dp = " + s.add("run.dp", float(dp), "m", "resolved.txt") + " m")
+            except ValueError:
+                raise BadInput(f"{resolved}: dp = '{dp}' is not a number") from None
+    steps_csv = os.path.join(run, "steps.csv")
+    if os.path.exists(steps_csv):
+        t = Table(steps_csv)
+        if t.rows:
+            src = "steps.csv"
+            items.append(s.add("run.particles", int(t.numbers("particles")[-1]), "", src) + " particles")
+            items.append(s.add("run.simulated_time", float(t.numbers("time")[-1]), "s", src) + " s simulated in "
+                         + s.add("run.steps", int(t.numbers("step")[-1]), "", src) + " steps")
+            items.append(s.add("run.wall_time", wall_time(t.numbers("wall")), "s", src) + " s wall clock"
+                         + " (all sessions)")
+            items.append(s.add("run.excluded", int(t.numbers("excluded")[-1]), "", src)
+                         + " fluid particles excluded")
+    else:
+        items.append("no steps.csv: the run has not started")
+    return "<p>Run: " + "; ".join(items) + ".</p>"
+
+
+def summary_breach(run, s):
+    path = os.path.join(run, "flow", "flow_breach.csv")
+    if not os.path.exists(path):
+        return ("<p class=missing>Water released: not computed (run <code>damsph flow RUN --boxes FILE</code> "
+                "with a box named <code>breach</code>, e.g. cases/turin-flat.boxes).</p>")
+    t = Table(path)
+    time, q = t.numbers("time"), t.numbers("inflow")
+    if len(time) == 0:
+        raise BadInput(f"{path}: no rows")
+    volume = float(np.sum(q[1:] * np.diff(time)))
+    k = int(np.argmax(q))
+    src = "flow/flow_breach.csv"
+    return ("<p>Through the breach (flow box <code>breach</code>, model scale): "
+            + s.add("breach.volume_released", volume, "m3", src) + " m³ released by t = "
+            + s.add("breach.end_time", float(time[-1]), "s", src) + " s (inflow × interval, summed); peak discharge "
+            + s.add("breach.peak_discharge", float(q[k]), "m3/s", src) + " m³/s at t = "
+            + s.add("breach.peak_time", float(time[k]), "s", src)
+            + " s (averaged over the output interval).</p>")
+
+
+POINT_NUMBERS = [("arrival_time", "arrival", "s"), ("max_depth", "max depth", "m"),
+                 ("max_speed", "max speed", "m/s"), ("max_unit_discharge", "max u*y", "m2/s")]
+
+
+def summary_points(run, s):
+    path = os.path.join(run, "hazard", "points_envelope.csv")
+    if not os.path.exists(path):
+        return ("<p class=missing>Points of interest: not computed (run <code>damsph hazard RUN --point X,Y</code>; "
+                "it writes hazard/points_envelope.csv).</p>", [])
+    t = Table(path)
+    src = "hazard/points_envelope.csv"
+    head = ["point", "x, y (m)"] + [f"{label} ({unit})<br><small>model / prototype</small>"
+                                     for _, label, unit in POINT_NUMBERS] + [html.escape(label) for _, label in SCHEMES]
+    rows, points = [], []
+    for r in range(len(t.rows)):
+        name = t.text("point")[r]
+        q = f"point.{name}."
+        x, y = float(t.numbers("x_model")[r]), float(t.numbers("y_model")[r])
+        points.append((name, x, y))
+        cells = [html.escape(name), s.add(q + "x_model", x, "m", src) + ", " + s.add(q + "y_model", y, "m", src)]
+        for key, _, unit in POINT_NUMBERS:
+            pair = []
+            for scale in ("model", "prototype"):
+                column = f"{key}_{scale}"
+                v = float(t.numbers(column)[r])
+                pair.append(s.add(q + column, v, unit, src, "dry" if v == NODATA else None))
+            cells.append(" / ".join(pair))
+        for key, _ in SCHEMES:
+            cells.append(s.add(q + key, t.text(key)[r], "", src))
+        rows.append(cells)
+    note = ("<p>Maxima over every snapshot (as the maps); the classes are those of the maxima, prototype "
+            "scale; “dry”: never deeper than the wet depth.</p>")
+    return "<h3>Points of interest</h3>" + table(head, rows) + note, points
+
+
+def summary_areas(run, s):
+    path = os.path.join(run, "hazard", "areas.csv")
+    if not os.path.exists(path):
+        return "<p class=missing>Wetted area per hazard class: not computed (run <code>damsph hazard RUN</code>).</p>"
+    t = Table(path)
+    src = "hazard/areas.csv"
+    scheme, name = t.text("scheme"), t.text("class")
+    cells = t.numbers("cells")
+    am, ap = t.numbers("area_model"), t.numbers("area_prototype")
+    try:
+        w = scheme.index("wetted")
+    except ValueError:
+        raise BadInput(f"{path}: no row 'wetted'") from None
+    out = ("<h3>Wetted area per hazard class</h3><p>Wetted (ever deeper than the wet depth): "
+           + s.add("area.wetted.model", float(am[w]), "m2", src) + " m² model, "
+           + s.add("area.wetted.prototype", float(ap[w]), "m2", src) + " m² prototype.</p>")
+    rows, empty = [], 0
+    for key, label in SCHEMES:
+        parts = []
+        for k in range(len(scheme)):
+            if scheme[k] != key:
+                continue
+            if cells[k] == 0:
+                empty += 1
+                continue
+            q = f"area.{key}.{name[k]}."
+            share = 100 * cells[k] / cells[w] if cells[w] else 0.0
+            parts.append(f"<b>{html.escape(name[k])}</b> " + s.add(q + "prototype", float(ap[k]), "m2", src)
+                         + " m² (" + s.add(q + "model", float(am[k]), "m2", src) + " m² model, "
+                         + s.add(q + "share", float(share), "%", src) + " %)")
+        rows.append([html.escape(label), "; ".join(parts) or "none"])
+    out += table(["convention", "class: area prototype (model, share of the wetted area)"], rows)
+    if empty:
+        out += f"<p>{empty} classes cover no cell and are left out.</p>"
+    return out
+
+
+def summary_html(run, s, header):
+    points_html, points = summary_points(run, s)
+    body = summary_run(run, s, header) + summary_breach(run, s) + points_html + summary_areas(run, s)
+    body += ("<p class=note>Every number links to the CSV it comes from; "
+             "the same numbers, at full precision, are in the summary CSV beside this page.</p>")
+    return body, points
+
+
+# --- the other sections --------------------------------------------------------------------------
+
+def png_html(path, caption, max_width=1000):
+    """A PNG of another damsph job, scaled down to max_width pixels."""
     with open(path, "rb") as f:
-        data = base64.b64encode(f.read()).decode("ascii")
-    return (f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(caption)}">'
-            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
-
-
-def table_html(header, rows, limit=60):
-    out = ["<table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in header) + "</tr>"]
-    for r in rows[:limit]:
-        out.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>")
-    out.append("</table>")
-    if len(rows) > limit:
-        out.append(f"<p>({len(rows) - limit} more rows in the CSV.)</p>")
-    return "\n".join(out)
-
-
-def plot_series(path, title, ylabel_filter=None):
-    """Every numeric column against the first one (time)."""
-    header, rows = read_csv(path)
-    cols = numeric_columns(header, rows)
-    if len(header) < 2 or header[0] not in cols or len(rows) == 0:
-        return f"<p>{html.escape(path)}: nothing to plot.</p>"
-    t = cols[header[0]]
-    fig, ax = plt.subplots(figsize=(8, 3.6))
-    shown = 0
-    for name in header[1:]:
-        if name not in cols or (ylabel_filter and ylabel_filter not in name):
-            continue
-        ax.plot(t, cols[name], label=name, lw=1.2)
-        shown += 1
-    if shown == 0:
-        plt.close(fig)
-        return f"<p>{html.escape(path)}: no column to plot.</p>"
-    ax.set_xlabel(header[0])
-    ax.grid(alpha=0.3)
-    if shown <= 12:
-        ax.legend(fontsize=7, ncol=2)
-    ax.set_title(title)
-    return figure_html(fig, f"{title} ({os.path.basename(path)})")
+        data = f.read()
+    try:
+        from PIL import Image
+        img = Image.open(io.BytesIO(data))
+        if img.width > max_width:
+            img = img.resize((max_width, round(img.height * max_width / img.width)), Image.LANCZOS)
+            buf = io.BytesIO()
+            img.save(buf, format="PNG", optimize=True)
+            data = buf.getvalue()
+    except ImportError:
+        pass
+    return embed_bytes(data, "image/png", caption)
 
 
 def plot_gauges(paths):
-    """The in-run gauges: water levels (swl, maxz) on one plot, velocities each."""
-    levels, others = [], ""
+    """The in-run gauges: water levels (swl, maxz) on one plot, the others one each."""
+    levels, others = [], []
     for p in paths:
         header, rows = read_csv(p)
-        cols = numeric_columns(header, rows)
+        cols = numeric_or_none(header, rows)
         name = os.path.splitext(os.path.basename(p))[0]
         level = next((h for h in header if h.startswith("swl_z") or h.startswith("zmax")), None)
-        if level and header[0] in cols and level in cols:
+        if level and header and header[0] in cols and level in cols:
             levels.append((name, cols[header[0]], cols[level]))
-        else:
-            others += plot_series(p, f"Gauge {name}")
+        elif len(header) > 1 and header[0] in cols and rows:
+            others.append((name, header, cols))
     out = ""
     if levels:
-        fig, ax = plt.subplots(figsize=(8, 4))
+        fig, ax = plt.subplots(figsize=(8, 3.4), layout="constrained")
         for name, t, z in levels:
-            ax.plot(t, z, lw=1.2, label=name)
+            ax.plot(t, z, lw=1.0, label=name)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("water level (m)")
         ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=6)
+        out += embed(fig, f"Water level at the {len(levels)} level gauges (gauges/*.csv)")
+    for name, header, cols in others:
+        fig, ax = plt.subplots(figsize=(8, 2.6), layout="constrained")
+        for h in header[1:]:
+            if h in cols:
+                ax.plot(cols[header[0]], cols[h], lw=1.0, label=h)
+        ax.set_xlabel(header[0])
+        ax.grid(alpha=0.3)
         ax.legend(fontsize=7, ncol=4)
-        out = figure_html(fig, f"Water level at the {len(levels)} level gauges (gauges/*.csv)")
-    return out + others
+        out += embed(fig, f"Gauge {name}")
+    return out
 
 
-def snapshot_view(path):
-    with h5py.File(path, "r") as f:
-        t = float(f["Header"].attrs["time"])
-        pos = f["Particles/position"][:]
-        vel = f["Particles/velocity"][:]
-        kind = f["Particles/kind"][:]
-    fluid = kind == 0
-    speed = np.linalg.norm(vel[fluid], axis=1)
-    fig, ax = plt.subplots(figsize=(8, 5))
-    wall = ~fluid & (pos[:, 2] > np.min(pos[:, 2]) + 1e-6)
-    ax.scatter(pos[wall, 0], pos[wall, 1], s=0.2, c="0.65")
-    sc = ax.scatter(pos[fluid, 0], pos[fluid, 1], s=0.6, c=speed, cmap="viridis", vmin=0)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    fig.colorbar(sc, ax=ax, label="speed (m/s)")
-    return figure_html(fig, f"Top view at t = {t:.3f} s: fluid coloured by speed, walls grey")
+def plot_flows(paths):
+    """Volume in each flow box and the discharge into it, two panels of one figure."""
+    boxes = []
+    for p in paths:
+        t = Table(p)
+        boxes.append((os.path.basename(p)[5:-4], t.numbers("time"), t.numbers("volume"), t.numbers("inflow"),
+                      t.numbers("outflow")))
+    if not boxes:
+        return ""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3), layout="constrained")
+    for name, t, v, qin, qout in boxes:
+        a.plot(t, v, lw=1.2, label=name)
+        line, = b.plot(t, qin, lw=1.2, label=f"{name}: in")
+        b.plot(t, qout, lw=0.8, ls="--", color=line.get_color(), label=f"{name}: out")
+    a.set_ylabel("volume in the box (m³)")
+    b.set_ylabel("discharge (m³/s)")
+    for ax in (a, b):
+        ax.set_xlabel("time (s)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    return embed(fig, "Flow boxes: the fluid volume in each box and the discharge into and out of it, "
+                      "between snapshots (" + ", ".join(f"flow/flow_{n}.csv" for n, *_ in boxes) + ")")
 
 
-def plot_fronts(path):
-    header, rows = read_csv(path)
-    cols = numeric_columns(header, rows)
-    names = {h.split(" ")[0]: h for h in header}
-    need = ["instant", "polyline", "x", "y"]
-    if not all(n in names and names[n] in cols for n in need):
-        return table_html(header, rows, 20)
-    inst, line = cols[names["instant"]], cols[names["polyline"]]
-    x, y = cols[names["x"]], cols[names["y"]]
+def plot_fronts(path, geometry, crop):
+    """The fronts of up to eight instants on one plan (isochrones)."""
+    t = Table(path)
+    inst, line, x, y = t.numbers("instant"), t.numbers("polyline"), t.numbers("x"), t.numbers("y")
     instants = np.unique(inst)
-    chosen = instants[np.linspace(0, len(instants) - 1, min(8, len(instants))).astype(int)]
-    fig, ax = plt.subplots(figsize=(8, 5))
+    if len(instants) == 0:
+        return ""
+    chosen = instants[np.unique(np.linspace(0, len(instants) - 1, min(8, len(instants))).astype(int))]
+    fig, ax = plt.subplots(figsize=(6, 4), layout="constrained")
     cmap = plt.get_cmap("plasma")
+    times = t.numbers("time")
     for k, n in enumerate(chosen):
         sel = inst == n
-        for pl in np.unique(line[sel]):
+        for j, pl in enumerate(np.unique(line[sel])):
             s = sel & (line == pl)
             ax.plot(x[s], y[s], color=cmap(k / max(1, len(chosen) - 1)), lw=1,
-                    label=f"instant {int(n)}" if pl == np.unique(line[sel])[0] else None)
+                    label=f"t = {times[sel][0]:.3f} s" if j == 0 else None)
+    if crop is not None:
+        geometry.draw(ax, crop)
+        ax.set_xlim(crop[0], crop[1])
+        ax.set_ylim(crop[2], crop[3])
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.legend(fontsize=7)
-    return figure_html(fig, f"Wave fronts ({os.path.basename(path)})")
+    ax.legend(fontsize=7, loc="best")
+    return embed(fig, "The front at up to eight instants (front/front.csv)")
 
 
-def run_summary(run):
+def snapshot_views(snaps):
+    """The first and the last snapshot from above, side by side."""
+    chosen = [snaps[0]] + ([snaps[-1]] if len(snaps) > 1 else [])
+    fig, axes = plt.subplots(1, len(chosen), figsize=(4.5 * len(chosen), 3.6), squeeze=False, layout="constrained")
+    for ax, path in zip(axes[0], chosen):
+        with h5py.File(path, "r") as f:
+            t = float(f["Header"].attrs["time"])
+            pos = f["Particles/position"][:]
+            vel = f["Particles/velocity"][:]
+            kind = f["Particles/kind"][:]
+        fluid = kind == 0
+        if pos.shape[1] < 3:
+            pos = np.column_stack([pos[:, 0], np.zeros(len(pos)), pos[:, 1]])
+        wall = ~fluid & (pos[:, 2] > np.min(pos[:, 2]) + 1e-6)
+        ax.scatter(pos[wall, 0], pos[wall, 1], s=0.2, c="0.65", rasterized=True)
+        sc = ax.scatter(pos[fluid, 0], pos[fluid, 1], s=0.4, c=np.linalg.norm(vel[fluid], axis=1), cmap="viridis",
+                        vmin=0, rasterized=True)
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.3f} s", fontsize=9)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        fig.colorbar(sc, ax=ax, label="speed (m/s)", shrink=0.8)
+    return embed(fig, "The case from above at the first and the last snapshot: fluid coloured by speed, walls grey")
+
+
+def run_details(run):
     items = []
     log = os.path.join(run, "run.log")
     if os.path.exists(log):
         with open(log) as f:
             lines = f.read().splitlines()
-        keep = [ln for ln in lines[:4]] + [ln for ln in lines if "finished" in ln or "stopped" in ln
-                                            or "error" in ln or "excluded" in ln][-6:]
+        keep = lines[:4] + [ln for ln in lines if "finished" in ln or "stopped" in ln
+                            or "error" in ln or "excluded" in ln][-6:]
         items.append("<pre>" + html.escape("\n".join(keep)) + "</pre>")
     steps = os.path.join(run, "steps.csv")
     if os.path.exists(steps):
-        header, rows = read_csv(steps)
-        cols = numeric_columns(header, rows)
-        if len(rows) > 1 and "time [s]" in cols and "dt [s]" in cols:
-            fig, ax = plt.subplots(figsize=(8, 3))
-            ax.plot(cols["time [s]"], cols["dt [s]"], lw=1)
+        t = Table(steps)
+        if len(t.rows) > 1:
+            fig, ax = plt.subplots(figsize=(8, 2.4), layout="constrained")
+            ax.plot(t.numbers("time"), t.numbers("dt"), lw=0.8)
             ax.set_xlabel("time (s)")
             ax.set_ylabel("dt (s)")
             ax.grid(alpha=0.3)
-            items.append(figure_html(fig, f"Time step over the run: {len(rows)} steps"))
+            items.append(embed(fig, f"Time step over the run: {len(t.rows)} steps (steps.csv)"))
     resolved = os.path.join(run, "resolved.txt")
     if os.path.exists(resolved):
         with open(resolved) as f:
@@ -195,10 +392,11 @@ def run_summary(run):
     return "\n".join(items)
 
 
-def section(title, body, missing_hint):
+def section(title, body, missing_hint, anchor=None):
     if not body:
         body = f"<p class=missing>Not computed for this run: {missing_hint}</p>"
-    return f"<section><h2>{html.escape(title)}</h2>\n{body}\n</section>"
+    a = f' id="{anchor}"' if anchor else ""
+    return f"<section{a}><h2>{html.escape(title)}</h2>\n{body}\n</section>"
 
 
 def files(run, *patterns):
@@ -208,84 +406,101 @@ def files(run, *patterns):
     return out
 
 
+def csv_table(path, limit=40):
+    t = Table(path)
+    rows = [[html.escape(c) for c in r] for r in t.rows[:limit]]
+    out = table([html.escape(h) for h in t.header], rows)
+    if len(t.rows) > limit:
+        out += f"<p>({len(t.rows) - limit} more rows in {html.escape(os.path.basename(path))}.)</p>"
+    return out
+
+
 def experiment_html(run):
-    """What `damsph lab compare` wrote into RUN/lab-compare: the fronts'
-    distances and overlap per camera frame, their figures, the sectors of
-    both, the depths at points."""
+    """What `damsph lab compare` wrote into RUN/lab-compare."""
     out = ""
     for p in files(run, "lab-compare/front/*comparison*.csv"):
-        header, rows = read_csv(p)
-        out += "<h3>Fronts: model against experiment per camera frame</h3>" + table_html(header, rows, 40)
-    out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/front/*.png")[:6])
+        out += "<h3>Fronts: model against experiment per camera frame</h3>" + csv_table(p)
+    out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/front/*.png")[:4])
     out += "".join(png_html(p, os.path.basename(p)) for p in files(run, "lab-compare/sectors/*.png"))
     for p in files(run, "lab-compare/depth_points.csv"):
-        header, rows = read_csv(p)
-        out += "<h3>Depths at points</h3>" + table_html(header, rows, 40)
+        out += "<h3>Depths at points</h3>" + csv_table(p)
     return out
+
+
+STYLE = """
+body { font-family: sans-serif; max-width: 62em; margin: 2em auto; color: #222; }
+h1 { border-bottom: 2px solid #345; } h2 { color: #345; margin-top: 1.6em; }
+figure { margin: 1em 0; } img { max-width: 100%; } figcaption { font-size: 0.85em; color: #555; }
+table { border-collapse: collapse; font-size: 0.8em; } td, th { border: 1px solid #ccc; padding: 2px 6px; }
+th { background: #eef; } a.n { color: #124; text-decoration: none; border-bottom: 1px dotted #124; }
+pre { background: #f4f4f4; padding: 0.5em; overflow-x: auto; font-size: 0.8em; }
+.missing { color: #777; font-style: italic; } .note { font-size: 0.85em; color: #555; }
+"""
 
 
 def main(run, out_html):
     snaps = sorted(glob.glob(os.path.join(run, "snapshots", "part_*.h5")))
     title = os.path.basename(os.path.abspath(run))
-    case_html = ""
+    header = None
     if snaps:
         with h5py.File(snaps[0], "r") as f:
-            h = f["Header"].attrs
-            title = str(h["case_name"])
-            case_html = (f"<p>{html.escape(title)}: {int(h['dimension'])}D, dp = {float(h['dp'])} m, "
-                         f"h = {float(h['h']):.4g} m, {int(h['particle_count'])} particles; "
-                         f"damsph {html.escape(str(h['code_version']))} ({html.escape(str(h['git_hash']))}); "
-                         f"{len(snaps)} snapshots.</p>")
-        case_html += snapshot_view(snaps[0])
-        if len(snaps) > 1:
-            case_html += snapshot_view(snaps[-1])
-    parts = [section("The case", case_html, "the run has no snapshot yet"),
-             section("The run", run_summary(run), "no run.log / steps.csv")]
-    gauges = plot_gauges(files(run, "gauges/*.csv"))
-    gauges += "".join(plot_series(p, f"Measured: {os.path.splitext(os.path.basename(p))[0]}")
-                      for p in files(run, "measure/*.csv") if not p.endswith("points.csv"))
-    parts.append(section("Gauges", gauges, "declare gauges in the case (&lt;special&gt;&lt;gauges&gt;) "
-                                           "or run <code>damsph measure</code>"))
-    flows = "".join(plot_series(p, f"Flow, box {os.path.basename(p)[5:-4]}", "m3") for p in files(run, "flow/flow_*.csv"))
-    parts.append(section("Discharge", flows, "run <code>damsph flow RUN --boxes FILE</code>"))
-    fronts = "".join(plot_fronts(p) for p in files(run, "front/front.csv"))
-    fronts += "".join(png_html(p, os.path.basename(p)) for p in files(run, "front/*.png")[:6])
-    comparison = files(run, "front/*comparison*.csv")
-    for p in comparison:
-        header, rows = read_csv(p)
-        fronts += table_html(header, rows, 40)
-    parts.append(section("Wave fronts", fronts, "run <code>damsph front RUN</code>"))
-    sectors = "".join(png_html(p, os.path.basename(p)) for p in files(run, "sectors/*.png"))
-    if not sectors:
-        sectors = "".join(plot_series(p, "Sectors") for p in files(run, "sectors/*.csv"))
-    parts.append(section("Sectors", sectors, "run <code>damsph sectors RUN</code>"))
-    maps = "".join(png_html(p, os.path.basename(p)) for p in files(run, "depth/*.png", "hazard/*.png"))
+            header = dict(f["Header"].attrs)
+        title = str(header["case_name"])
+    html_dir = os.path.dirname(os.path.abspath(out_html))
+    os.makedirs(html_dir, exist_ok=True)
+    summary = Summary(run, html_dir)
+    summary_body, points = summary_html(run, summary, header)
+    geometry = Geometry(run)
+    crop = hazard_crop(run, geometry)
+    parts = [section("Summary", summary_body, "", "summary")]
+    parts.append(section("The flood", flood_animation(run, geometry, crop),
+                         "run <code>damsph depth RUN</code> (maps at every snapshot: one frame each)"))
+    maps = hazard_maps(run, geometry, points)
     for p in files(run, "hazard/points.csv"):
-        header, rows = read_csv(p)
-        maps += f"<h3>{html.escape(os.path.basename(p))}</h3>" + table_html(header, rows)
+        t = Table(p)
+        when = t.text("time_model")[0] if t.rows else "?"
+        maps += f"<h3>At one instant (t = {html.escape(when)} s, hazard/points.csv)</h3>" + csv_table(p)
     tifs = files(run, "hazard/*.tif", "depth/*.tif")
     if tifs:
-        maps += "<p>GeoTIFF maps for GIS: " + ", ".join(html.escape(os.path.relpath(t, run)) for t in tifs) + "</p>"
-    parts.append(section("Depth and hazard maps", maps, "run <code>damsph depth RUN</code> and "
-                                                        "<code>damsph hazard RUN</code>"))
+        maps += "<p>GeoTIFF maps for GIS: " + ", ".join(
+            f'<a href="{html.escape(os.path.relpath(t, html_dir))}">{html.escape(os.path.relpath(t, run))}</a>'
+            for t in tifs) + "</p>"
+    parts.append(section("Hazard maps", maps, "run <code>damsph hazard RUN</code>"))
+    fronts = front_grid(run, geometry)
+    for p in files(run, "front/front.csv"):
+        fronts += plot_fronts(p, geometry, crop)
+    for p in files(run, "front/*comparison*.csv"):
+        fronts += csv_table(p)
+    parts.append(section("Wave fronts", fronts, "run <code>damsph front RUN</code>"))
+    parts.append(section("Discharge", plot_flows(files(run, "flow/flow_*.csv")),
+                         "run <code>damsph flow RUN --boxes FILE</code>"))
+    gauges = plot_gauges(files(run, "gauges/*.csv") + [p for p in files(run, "measure/*.csv")
+                                                       if not p.endswith("points.csv")])
+    parts.append(section("Gauges", gauges, "declare gauges in the case (&lt;special&gt;&lt;gauges&gt;) "
+                                           "or run <code>damsph measure</code>"))
+    sectors = "".join(png_html(p, os.path.basename(p)) for p in files(run, "sectors/*.png"))
+    parts.append(section("Sectors", sectors, "run <code>damsph sectors RUN</code>"))
+    case_html = ""
+    if header is not None:
+        case_html = (f"<p>{html.escape(title)}: {int(header['dimension'])}D, dp = {float(header['dp'])} m, "
+                     f"h = {float(header['h']):.4g} m, {int(header['particle_count'])} particles; "
+                     f"damsph {html.escape(str(header['code_version']))} ({html.escape(str(header['git_hash']))}); "
+                     f"{len(snaps)} snapshots.</p>" + snapshot_views(snaps))
+    parts.append(section("The case", case_html, "the run has no snapshot yet"))
+    parts.append(section("The run", run_details(run), "no run.log / steps.csv"))
     parts.append(section("Experiment against the model", experiment_html(run),
                          "run <code>damsph lab compare RUN --fronts FRONTS.csv --depth DEPTH</code> "
                          "(its default output folder, RUN/lab-compare, is shown here)"))
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>damsph report: {html.escape(title)}</title>
-<style>
-body {{ font-family: sans-serif; max-width: 60em; margin: 2em auto; color: #222; }}
-h1 {{ border-bottom: 2px solid #345; }} h2 {{ color: #345; margin-top: 2em; }}
-figure {{ margin: 1em 0; }} img {{ max-width: 100%; }} figcaption {{ font-size: 0.85em; color: #555; }}
-table {{ border-collapse: collapse; font-size: 0.8em; }} td, th {{ border: 1px solid #ccc; padding: 2px 6px; }}
-pre {{ background: #f4f4f4; padding: 0.5em; overflow-x: auto; font-size: 0.8em; }}
-.missing {{ color: #777; font-style: italic; }}
-</style></head><body>
+<style>{STYLE}</style></head><body>
 <h1>damsph report: {html.escape(title)}</h1>
 <p>Run folder: <code>{html.escape(os.path.abspath(run))}</code></p>
 {''.join(parts)}
 </body></html>
 """
+    summary_csv = os.path.splitext(out_html)[0] + "_summary.csv"
+    summary.write(summary_csv)
     tmp = out_html + f".tmp.{os.getpid()}"
     with open(tmp, "w") as f:
         f.write(page)
@@ -293,10 +508,15 @@ pre {{ background: #f4f4f4; padding: 0.5em; overflow-x: auto; font-size: 0.8em; 
         os.fsync(f.fileno())
     os.replace(tmp, out_html)
     print(out_html)
+    print(summary_csv)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
+    if len(sys.argv) < 2 or len(sys.argv) > 3:
         sys.exit(__doc__)
     run_dir = sys.argv[1]
-    main(run_dir, sys.argv[2] if len(sys.argv) > 2 else os.path.join(run_dir, "report.html"))
+    try:
+        main(run_dir, sys.argv[2] if len(sys.argv) > 2 else os.path.join(run_dir, "report.html"))
+    except BadInput as e:
+        print(f"report.py: error: {e}", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)

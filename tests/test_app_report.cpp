@@ -37,9 +37,11 @@ TEST_F(AppReport, PageEmbedsWhatTheRunHas) {
   const std::string page = testing::read_text(run + "/report.html");
   EXPECT_NE(page.find("<h2>Gauges</h2>"), std::string::npos);
   EXPECT_NE(page.find("Gauge G7"), std::string::npos);
-  // Two snapshot views and the gauge plot, embedded (no file beside the page).
+  // The first and last snapshot side by side in one picture, and the gauge
+  // plot, embedded (no file beside the page).
   const std::regex image("data:image/png;base64,");
-  EXPECT_EQ(std::distance(std::sregex_iterator(page.begin(), page.end(), image), std::sregex_iterator()), 3);
+  EXPECT_EQ(std::distance(std::sregex_iterator(page.begin(), page.end(), image), std::sregex_iterator()), 2);
+  EXPECT_NE(page.find("at the first and the last snapshot"), std::string::npos);
   EXPECT_EQ(page.find("<img src=\"report"), std::string::npos);
   // What was not computed says which command computes it.
   EXPECT_NE(page.find("damsph flow RUN --boxes FILE"), std::string::npos);

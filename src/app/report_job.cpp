@@ -18,6 +18,9 @@ int report_job(const ReportOptions& o) {
       throw std::runtime_error("scripts/report.py not found: set DAMSPH_SCRIPTS_DIR to damsph's scripts folder");
     const std::string out = o.output.empty() ? o.run_dir + "/report.html" : o.output;
     const int rc = run_python_script(script, {o.run_dir, out});
+    if (rc == 3)  // report.py's "a file of the run is not as damsph writes it", named above
+      throw std::runtime_error(fmt::format("{}: no report: a file of {} is not as damsph writes it (above)",
+                                           script, o.run_dir));
     if (rc != 0)
       throw std::runtime_error(fmt::format(
           "{} failed (exit {}): it needs Debian's /usr/bin/python3 with python3-h5py and "
