@@ -15,7 +15,9 @@ echo "damsph demo: cases/turin-flat-coarse.xml at dp = $dp m up to t = $tmax s -
 echo "damsph demo: post-processing"
 plain="0,-1.2,2.0,1.2,$dp"   # the part of the plain the wave can reach by tmax
 "$damsph" flow "$out" --boxes cases/turin-flat.boxes --overwrite
-"$damsph" depth "$out" --grid "$plain" --times "$tmax" --overwrite
+# depth: every snapshot mapped (the report animates them, one frame each)
+"$damsph" depth "$out" --grid "$plain" --overwrite
+# hazard: the report's points of interest are these --point (the thesis' points on the breach axis)
 "$damsph" hazard "$out" --grid "$plain" --scale 30 --time "$tmax" --point 0.3,0 --point 0.5,0 --overwrite
 "$damsph" front "$out" -o "$out/front" --fps 41.388 --region 0.016 -1.2 2.0 1.2 --overwrite
 "$damsph" sectors "$out/front/front.csv" -o "$out/sectors" --impact 0.016 0 --overwrite
@@ -25,12 +27,14 @@ plain="0,-1.2,2.0,1.2,$dp"   # the part of the plain the wave can reach by tmax
 cat <<TXT
 
 Outputs are in $out/:
-  report.html          the run and its analyses on one page (open it in a browser)
+  report.html          the run and its analyses on one page (open it in a browser): the summary
+                       first, its numbers linking to the CSV files below (report_summary.csv: the same, for scripts)
   snapshots/part_*.h5  one HDF5 file per output time (self-describing: h5dump -H or h5py)
   snapshots.xdmf       open in ParaView (Xdmf3 reader; use the "Point Gaussian" representation)
   gauges/*.csv         the 12 reservoir water-level gauges of the thesis (in-run)
   flow/                discharge through the breach and onto the plain (damsph flow)
-  depth/, hazard/      depth and velocity maps, hazard classes, GeoTIFF (damsph depth, hazard)
+  depth/, hazard/      depth and velocity maps at every snapshot, hazard classes, GeoTIFF, the
+                       points of interest (hazard/points_envelope.csv), areas per class (hazard/areas.csv)
   front/, sectors/     wave fronts per camera frame and the 15-degree sectors
   isosurface/, vtk/    free surface and particles for ParaView
   steps.csv, excluded.csv, run.log, resolved.txt, case.xml, checkpoint.h5

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """PNG maps of `damsph hazard`: reads OUT/hazard_envelope.csv and draws, in
 the model's coordinates, the prototype envelopes (depth, speed, u*y, arrival
-time, Defra HR) with colour bars and the hazard classes with legends.
+time, Defra HR) with colour bars and the hazard classes with legends,
+cropped to the cells ever wet.
 
 Usage: /usr/bin/python3 scripts/plot_hazard.py OUT_DIR
 (damsph hazard runs it itself unless --no-plots; needs numpy and matplotlib,
@@ -58,21 +59,38 @@ def grid(cols, name):
     return z, extent
 
 
-def axes(title):
+def wet_crop(cols):
+    """The extent of the cells ever wet, padded by 8 % and two cells; None if none."""
+    wet = cols["arrival_time_model"] != NODATA
+    if not np.any(wet):
+        return None
+    xs = np.unique(cols["x"])
+    cell = xs[1] - xs[0] if len(xs) > 1 else 1.0
+    x, y = cols["x"][wet], cols["y"][wet]
+    x0, x1, y0, y1 = x.min() - cell / 2, x.max() + cell / 2, y.min() - cell / 2, y.max() + cell / 2
+    pad = 0.08 * max(x1 - x0, y1 - y0) + 2 * cell
+    return [x0 - pad, x1 + pad, y0 - pad, y1 + pad]
+
+
+def axes(title, crop):
     fig, ax = plt.subplots(figsize=(7, 5))
     ax.set_title(title)
     ax.set_xlabel("x model (m)")
     ax.set_ylabel("y model (m)")
     ax.set_aspect("equal")
+    if crop:
+        ax.set_xlim(crop[0], crop[1])
+        ax.set_ylim(crop[2], crop[3])
     return fig, ax
 
 
 def main(out):
     cols = read(os.path.join(out, "hazard_envelope.csv"))
+    crop = wet_crop(cols)  # the maps show where the water went
     written = []
     for name, title, unit, cmap in CONTINUOUS:
         z, extent = grid(cols, name)
-        fig, ax = axes(title)
+        fig, ax = axes(title, crop)
         im = ax.imshow(z, origin="lower", extent=extent, cmap=cmap, interpolation="nearest")
         fig.colorbar(im, ax=ax, label="%s (%s)" % (title.split(",")[0], unit))
         written.append(save(fig, out, name))
@@ -81,7 +99,7 @@ def main(out):
         codes = [c for c, _ in classes]
         colours = PALETTE[: len(codes)] if len(codes) > 4 else [PALETTE[i] for i in (0, 2, 3, 4)][: len(codes)]
         bounds = [codes[0] - 0.5] + [(a + b) / 2 for a, b in zip(codes, codes[1:])] + [codes[-1] + 0.5]
-        fig, ax = axes(title)
+        fig, ax = axes(title, crop)
         ax.imshow(z, origin="lower", extent=extent, cmap=ListedColormap(colours),
                   norm=BoundaryNorm(bounds, len(colours)), interpolation="nearest")
         ax.legend(handles=[Patch(color=c, label=l) for c, (_, l) in zip(colours, classes)],
