@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(build-essential cmake git pkg-config libomp-dev libpugixml-dev libcli11-dev libfmt-dev
           libhdf5-dev hdf5-tools libgdal-dev gdal-bin libgtest-dev libgmock-dev libbenchmark-dev
           python3 python3-numpy python3-h5py python3-matplotlib
+          python3-pil  # Pillow: the report's GIF animation (matplotlib's PillowWriter)
           clang-14 libclang-rt-14-dev  # clang: the libFuzzer target of the case reader
           python3-vtk9  # VTK's own readers check the .vtp/.vtu files damsph writes (tests)
           libsimde-dev  # SIMDe: the tests run the AVX-512 row filters on CPUs without AVX-512
