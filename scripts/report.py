@@ -341,28 +341,32 @@ def plot_fronts(path, geometry, crop):
 
 
 def snapshot_views(snaps):
-    """The first and the last snapshot from above, side by side."""
+    """The first and the last snapshot side by side: from above (3D), from the side (2D)."""
     chosen = [snaps[0]] + ([snaps[-1]] if len(snaps) > 1 else [])
     fig, axes = plt.subplots(1, len(chosen), figsize=(4.5 * len(chosen), 3.6), squeeze=False, layout="constrained")
+    side = False
     for ax, path in zip(axes[0], chosen):
         with h5py.File(path, "r") as f:
             t = float(f["Header"].attrs["time"])
+            side = int(f["Header"].attrs["dimension"]) == 2
             pos = f["Particles/position"][:]
             vel = f["Particles/velocity"][:]
             kind = f["Particles/kind"][:]
         fluid = kind == 0
-        if pos.shape[1] < 3:
-            pos = np.column_stack([pos[:, 0], np.zeros(len(pos)), pos[:, 1]])
-        wall = ~fluid & (pos[:, 2] > np.min(pos[:, 2]) + 1e-6)
-        ax.scatter(pos[wall, 0], pos[wall, 1], s=0.2, c="0.65", rasterized=True)
-        sc = ax.scatter(pos[fluid, 0], pos[fluid, 1], s=0.4, c=np.linalg.norm(vel[fluid], axis=1), cmap="viridis",
+        if side:  # the plane x-z
+            wall, a, b = ~fluid, 0, 2
+        else:     # from above: the boundary above the lowest floor
+            wall, a, b = ~fluid & (pos[:, 2] > np.min(pos[:, 2]) + 1e-6), 0, 1
+        ax.scatter(pos[wall, a], pos[wall, b], s=0.2, c="0.65", rasterized=True)
+        sc = ax.scatter(pos[fluid, a], pos[fluid, b], s=0.4, c=np.linalg.norm(vel[fluid], axis=1), cmap="viridis",
                         vmin=0, rasterized=True)
         ax.set_aspect("equal")
         ax.set_title(f"t = {t:.3f} s", fontsize=9)
         ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
+        ax.set_ylabel("z (m)" if side else "y (m)")
         fig.colorbar(sc, ax=ax, label="speed (m/s)", shrink=0.8)
-    return embed(fig, "The case from above at the first and the last snapshot: fluid coloured by speed, walls grey")
+    view = "from the side" if side else "from above"
+    return embed(fig, f"The case {view} at the first and the last snapshot: fluid coloured by speed, walls grey")
 
 
 def run_details(run):

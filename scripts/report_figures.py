@@ -412,7 +412,7 @@ def hazard_maps(run, geometry, points):
         bar = fig.colorbar(image, ax=ax, shrink=0.9, aspect=15)
         bar.set_label(f"{title} ({unit})", fontsize=7)
         bar.ax.tick_params(labelsize=6)
-    out += embed(fig, f"Prototype envelopes (hazard/hazard_envelope.csv), same crop, model coordinates.")
+    out += embed(fig, "Prototype envelopes (hazard/hazard_envelope.csv), same crop, model coordinates.")
     return out
 
 
