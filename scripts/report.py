@@ -23,6 +23,7 @@ import glob
 import html
 import io
 import os
+import re
 import sys
 
 import h5py
@@ -42,17 +43,24 @@ SCHEMES = [("resba", "RESBA"), ("clausen_clark", "Clausen & Clark"), ("arr2019",
            ("defra", "Defra"), ("swiss", "Swiss")]
 
 
-def fmt(v):
-    """A number as the page shows it: three significant digits, thousands
-    grouped, no exponent between 0.001 and 10^6."""
+def fmt(v, digits=3):
+    """A number as the page shows it: `digits` significant digits, thousands
+    grouped, no exponent from 0.001 up."""
     if v == 0:
         return "0"
     a = abs(v)
-    if a >= 1000:
+    if a >= 10 ** digits:
         return f"{v:,.0f}"
     if a >= 0.001:
-        return f"{v:.3g}"
-    return f"{v:.2e}"
+        return f"{v:.{digits}g}"
+    return f"{v:.{digits - 1}e}"
+
+
+def natural(path):
+    """G2 before G10."""
+    name = os.path.splitext(os.path.basename(path))[0]
+    m = re.fullmatch(r"(.*?)(\d+)", name)
+    return (m.group(1), int(m.group(2)), name) if m else (name, -1, name)
 
 
 # --- the summary --------------------------------------------------------------------------------
@@ -65,10 +73,11 @@ class Summary:
         self.run, self.html_dir = run, html_dir
         self.rows = []
 
-    def add(self, quantity, value, unit, source, text=None):
+    def add(self, quantity, value, unit, source, text=None, digits=3):
         """Records a quantity and returns its HTML: the text, a link to the source."""
         if text is None:
-            text = fmt(value) if isinstance(value, float) else f"{value:,}" if isinstance(value, int) else str(value)
+            text = fmt(value, digits) if isinstance(value, float) else \
+                f"{value:,}" if isinstance(value, int) else str(value)
         self.rows.append({"quantity": quantity, "value": value, "unit": unit, "source": source, "text": text})
         href = os.path.relpath(os.path.join(self.run, source), self.html_dir)
         return (f'<a class=n data-q="{html.escape(quantity)}" href="{html.escape(href)}">'
@@ -190,6 +199,40 @@ def summary_points(run, s):
     return "<h3>Points of interest</h3>" + table(head, rows) + note, points
 
 
+def summary_gauges(run, s):
+    """The case's in-run gauges: water levels (highest, lowest, last) and, for
+    velocity gauges, the first wet instant and the highest horizontal speed while wet."""
+    levels, speeds = [], []
+    for path in sorted(glob.glob(os.path.join(run, "gauges", "*.csv")), key=natural):
+        t = Table(path)
+        if not t.rows:
+            continue
+        name = os.path.splitext(os.path.basename(path))[0]
+        src, q = os.path.relpath(path, run), f"gauge.{name}."
+        level = "swl_z" if t.has("swl_z") else "zmax" if t.has("zmax") else None
+        if level:
+            z = t.numbers(level)
+            where = (s.add(q + "x", float(t.numbers("swl_x")[0]), "m", src) + ", "
+                     + s.add(q + "y", float(t.numbers("swl_y")[0]), "m", src)) if t.has("swl_x") else ""
+            levels.append([html.escape(name), where] + [s.add(q + key, float(v), "m", src, digits=4) for key, v in
+                          (("max_level", z.max()), ("min_level", z.min()), ("last_level", z[-1]))])
+        elif t.has("vx") and t.has("wet"):
+            wet = t.numbers("wet") > 0.5
+            speed = np.hypot(t.numbers("vx"), t.numbers("vy"))
+            first = float(t.numbers("time")[np.argmax(wet)]) if wet.any() else NODATA
+            top = float(speed[wet].max()) if wet.any() else NODATA
+            speeds.append([html.escape(name), s.add(q + "arrival_time", first, "s", src, "dry" if not wet.any() else None),
+                           s.add(q + "max_speed", top, "m/s", src, "dry" if not wet.any() else None)])
+    out = ""
+    if levels:
+        out += ("<h3>Gauges of the case: water level (m)</h3>"
+                + table(["gauge", "x, y (m)", "highest", "lowest", "last"], levels))
+    if speeds:
+        out += ("<h3>Gauges of the case: velocity</h3>"
+                + table(["gauge", "first wet (s)", "max horizontal speed while wet (m/s)"], speeds))
+    return out
+
+
 def summary_areas(run, s):
     path = os.path.join(run, "hazard", "areas.csv")
     if not os.path.exists(path):
@@ -229,7 +272,8 @@ def summary_areas(run, s):
 
 def summary_html(run, s, header):
     points_html, points = summary_points(run, s)
-    body = summary_run(run, s, header) + summary_breach(run, s) + points_html + summary_areas(run, s)
+    body = (summary_run(run, s, header) + summary_breach(run, s) + points_html + summary_areas(run, s)
+            + summary_gauges(run, s))
     body += ("<p class=note>Every number links to the CSV it comes from; "
              "the same numbers, at full precision, are in the summary CSV beside this page.</p>")
     return body, points

@@ -2,8 +2,8 @@
 // the CSV files it names, on a small synthetic run taken through the real
 // `damsph flow`, `depth`, `hazard` and `front`. A block of water 0.2 x 0.2 m,
 // two particles (0.02 m) deep, crosses x = 0 at 1 m/s: the 800 particles
-// (8e-4 m3) enter the flow box [0, 0.3] m in 0.3 s, at most 400 of them in
-// one output interval of 0.1 s (0.004 m3/s, between 0.1 and 0.2 s).
+// (8e-4 m3) enter the flow box [0, 0.3] m by 0.25 s: 200 in the first output
+// interval (0.1 s), 600 in the second (0.15 s): 0.004 m3/s, the peak.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,10 +76,11 @@ class AppReportSummary : public testing::IoTest {
     testing::IoTest::SetUp();
     run_ = path("run");
     const RunDirectory dir = RunDirectory::create(run_, false);
+    const double times[] = {0, 0.1, 0.25, 0.3};  // uneven output intervals
     for (int k = 0; k < 4; ++k) {
-      SnapshotData s = testing::uniform_layer(0.01, 0.015, -0.25 + 0.1 * k, 0, 20, 20, 2, 0, 1000, {1, 0, 0});
+      SnapshotData s = testing::uniform_layer(0.01, 0.015, -0.25 + times[k], 0, 20, 20, 2, 0, 1000, {1, 0, 0});
       add_walls(s);
-      testing::write_run_snapshot(dir, k, 0.1 * k, s);
+      testing::write_run_snapshot(dir, k, times[k], s);
     }
     // Two sessions (a resume restarts the wall clock): 1.5 s + 0.75 s.
     testing::write_text(run_ + "/steps.csv",
@@ -88,6 +89,15 @@ class AppReportSummary : public testing::IoTest {
                         "4,0.3,0.05,999,1,0.25\n5,0.3,0.0001,999,1,0.75\n");
     testing::write_text(run_ + "/resolved.txt", "# resolved\ndimension = 3\ndp = 0.01\nh = 0.015\n");
     testing::write_text(path("boxes.txt"), "BOX @breach\n0 -0.1 -0.05\n0.3 0.3 0.5\n");
+    // In-run gauges: a water level, and a velocity gauge wet at 0.1 and
+    // 0.3 s (horizontal speeds 1.0 and 1.3 m/s; 5 m/s while dry, not counted).
+    fs::create_directories(run_ + "/gauges");
+    testing::write_text(run_ + "/gauges/G7.csv",
+                        "time [s],swl_x [m],swl_y [m],swl_z [m]\n0,-0.1,0.05,0.02\n0.1,-0.1,0.05,0.018\n"
+                        "0.2,-0.1,0.05,0.021\n0.3,-0.1,0.05,0.015\n");
+    testing::write_text(run_ + "/gauges/V1.csv",
+                        "time [s],vx [m/s],vy [m/s],vz [m/s],kernel_sum [-],wet [-]\n0,0,0,0,0,0\n"
+                        "0.1,0.6,0.8,5,0.9,1\n0.2,3,4,0,0.2,0\n0.3,1.2,0.5,0,1,1\n");
   }
 
   // A side wall along y = -0.005 (6 layers: taller than a floor) and a
@@ -111,7 +121,7 @@ class AppReportSummary : public testing::IoTest {
     const std::string grid = " --grid 0,0,0.6,0.2,0.02";
     for (const std::string& command :
          {"flow " + run_ + " --boxes " + path("boxes.txt"), "depth " + run_ + grid,
-          "hazard " + run_ + grid + " --scale 30 --point 0.02,0.1 --point 0.21,0.1 --point 0.55,0.1 --no-plots",
+          "hazard " + run_ + grid + " --scale 30 --point 0.02,0.1 --point 0.22,0.1 --point 0.55,0.1 --no-plots",
           "front " + run_ + " -o " + run_ + "/front --region 0 0 0.6 0.2 --no-plot"}) {
       const auto r = run_damsph(command);
       ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.output;
@@ -175,6 +185,26 @@ double recompute(const std::string& run, const std::string& q, const std::string
         if (what == "prototype") return t.number(k, "area_prototype");
         if (what == "share") return 100 * t.number(k, "cells") / wet_cells;
       }
+  }
+  if (source.rfind("gauges/", 0) == 0 && q.rfind("gauge.", 0) == 0) {
+    const std::string what = q.substr(q.rfind('.') + 1);
+    double top = -1e300, low = 1e300, first = -9999, fastest = -9999;
+    for (std::size_t k = 0; k < t.rows.size(); ++k) {
+      if (what == "x") return t.number(0, "swl_x");
+      if (what == "y") return t.number(0, "swl_y");
+      if (what.find("level") != std::string::npos) {
+        top = std::max(top, t.number(k, "swl_z"));
+        low = std::min(low, t.number(k, "swl_z"));
+      } else if (t.number(k, "wet") == 1) {
+        if (first == -9999) first = t.number(k, "time");
+        fastest = std::max(fastest, std::hypot(t.number(k, "vx"), t.number(k, "vy")));
+      }
+    }
+    if (what == "max_level") return top;
+    if (what == "min_level") return low;
+    if (what == "last_level") return t.number(t.rows.size() - 1, "swl_z");
+    if (what == "arrival_time") return first;
+    if (what == "max_speed") return fastest;
   }
   ADD_FAILURE() << "a quantity the test does not know: " << q << " from " << source;
   return NAN;
@@ -240,12 +270,16 @@ TEST_F(AppReportSummary, EveryNumberIsItsSourceCsvsAndLinksToIt) {
   };
   EXPECT_NEAR(value("breach.volume_released"), 8e-4, 1e-15);
   EXPECT_NEAR(value("breach.peak_discharge"), 0.004, 1e-15);
-  EXPECT_NEAR(value("breach.peak_time"), 0.2, 1e-15);
+  EXPECT_NEAR(value("breach.peak_time"), 0.25, 1e-15);
   EXPECT_DOUBLE_EQ(value("run.wall_time"), 2.25);
   EXPECT_EQ(value("run.particles"), 999);
   EXPECT_EQ(value("point.P1.arrival_time_model"), 0.1);  // the block reaches x = 0.05 m at 0.1 s
-  EXPECT_NEAR(value("point.P2.arrival_time_model"), 0.3, 1e-15);
+  EXPECT_NEAR(value("point.P2.arrival_time_model"), 0.3, 1e-15);  // 0.02 m beyond the block at 0.25 s
   EXPECT_EQ(value("point.P3.arrival_time_model"), -9999);
+  EXPECT_EQ(value("gauge.G7.max_level"), 0.021);
+  EXPECT_EQ(value("gauge.G7.last_level"), 0.015);
+  EXPECT_EQ(value("gauge.V1.arrival_time"), 0.1);
+  EXPECT_NEAR(value("gauge.V1.max_speed"), 1.3, 1e-15);
   // Complete: every point's numbers and every class with area.
   for (const char* p : {"P1", "P2", "P3"})
     for (const char* c : {"x_model", "arrival_time_model", "arrival_time_prototype", "max_depth_model",
