@@ -224,9 +224,9 @@ def summary_gauges(run, s):
             speeds.append([html.escape(name), s.add(q + "arrival_time", first, "s", src, "dry" if not wet.any() else None),
                            s.add(q + "max_speed", top, "m/s", src, "dry" if not wet.any() else None)])
     out = ""
-    if levels:
-        out += ("<h3>Gauges of the case: water level (m)</h3>"
-                + table(["gauge", "x, y (m)", "highest", "lowest", "last"], levels))
+    if levels:  # folded: reservoir levels are a detail beside the flood's numbers
+        out += (f"<details><summary>Gauges of the case: water level at {len(levels)} gauges (m)</summary>"
+                + table(["gauge", "x, y (m)", "highest", "lowest", "last"], levels) + "</details>")
     if speeds:
         out += ("<h3>Gauges of the case: velocity</h3>"
                 + table(["gauge", "first wet (s)", "max horizontal speed while wet (m/s)"], speeds))
