@@ -211,6 +211,17 @@ if(DAMSPH_BUILD_TESTS)
       set_tests_properties(Mpi.ParallelDomain.Ranks${ranks} PROPERTIES TIMEOUT 120 ENVIRONMENT
         "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
     endforeach()
+    # `mpirun -np N damsph run` against one rank, bit for bit, for N = 2-4; a
+    # rank killed, then resumed on 3 ranks (tests/mpi/parallel_run_test.sh):
+    # a 2D dam break, and the thesis' 3D case with its moving gate and gauges.
+    add_test(NAME Mpi.Run.DamBreak2D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
+             $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/cases/dambreak-2d.xml 0.01 0.1
+             ${CMAKE_BINARY_DIR}/mpi-run-2d)
+    add_test(NAME Mpi.Run.TurinGate3D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
+             $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/cases/turin-flat-coarse.xml 0.06 0.12
+             ${CMAKE_BINARY_DIR}/mpi-run-3d)
+    set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   endif()
   add_test(NAME Validate.QuickSuite COMMAND damsph validate --no-plot -o ${CMAKE_BINARY_DIR}/validate-quick)
   set_tests_properties(Validate.QuickSuite PROPERTIES TIMEOUT 600)

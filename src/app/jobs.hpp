@@ -25,6 +25,7 @@ struct RunOptions {
   bool overwrite = false;
   bool resume = false;     // continue the run in output_dir from its checkpoint
   bool quiet = false;      // no progress output on the terminal
+  double rebalance = 0.10; // parallel runs: new decomposition when max / mean - 1 of the ranks' loads exceeds it
 };
 
 struct BenchOptions {

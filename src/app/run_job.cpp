@@ -1,6 +1,7 @@
 // `damsph run`: a case from XML to a run directory of snapshots, logs and a
 // checkpoint; or the continuation of an interrupted run (--resume).
 #include <csignal>
+#include <omp.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,7 @@
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
 #include "io/xdmf.hpp"
+#include "parallel/mpi_context.hpp"
 #include "solver/physics_setup.hpp"
 
 namespace damsph {
@@ -141,6 +143,10 @@ class FileObserver final : public RunObserver<D> {
                           list.size(), list.front().step, list.front().time, what));
   }
   bool should_stop() override { return g_stop_requested != 0; }
+  void on_log(const std::string& line) override {
+    progress_.clear_line();
+    log_.line(line);
+  }
   void on_gauges(Simulation<D>& sim, const std::vector<std::size_t>& due) override {
     gauges_.record(sim, due);
   }
@@ -180,6 +186,43 @@ class FileObserver final : public RunObserver<D> {
   BackgroundWriter writer_;  // last member: destroyed (waited for) first
 };
 
+/// "rank 0: 1200, rank 1: 1180 (max / mean - 1 = 0.8 %)" (collective).
+template <int D>
+std::string sim_load_line(Simulation<D>& sim) {
+  return load_balance(mpi_world().all_gather(static_cast<std::int64_t>(sim.size()))).describe();
+}
+
+/// The ranks other than 0 of a parallel run: rank 0 writes everything.
+template <int D>
+class SilentObserver final : public RunObserver<D> {
+ public:
+  void on_output(Simulation<D>&, std::int64_t) override {}
+  void on_step(const StepReport&) override {}
+  void on_exclusions(const std::vector<ExcludedParticle>&) override {}
+  bool should_stop() override { return g_stop_requested != 0; }
+};
+
+/// A rank other than 0: steps with the others; on an interrupt, takes
+/// part in the checkpoint's gather.
+template <int D>
+int run_silent(Simulation<D>& sim, double time_max) {
+  SilentObserver<D> observer;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  RunOutcome outcome;
+  try {
+    outcome = sim.run(observer, time_max);
+  } catch (const SimulationFailure& failure) {
+    std::cerr << "damsph (rank " << mpi_world().rank() << "): error: " << failure.what() << "\n";
+    return 3;
+  }
+  if (outcome == RunOutcome::Interrupted) {
+    sim.particles();  // rank 0 writes the checkpoint
+    return 130;
+  }
+  return 0;
+}
+
 template <int D>
 int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
                   const std::string& case_name, CaseSpec& spec,
@@ -196,14 +239,25 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
     restore_checkpoint<D>(*resume_from, particles, counters);
     set_wall_normals(particles, initial.normal);  // a function of the case, by id
     sim = std::make_unique<Simulation<D>>(settings, std::move(particles), counters, o.backend);
-    truncate_csv_after_step(dir.step_log(), counters.step);
-    truncate_csv_after_step(dir.excluded(), counters.step);
+    if (mpi_world().rank() == 0) {
+      truncate_csv_after_step(dir.step_log(), counters.step);
+      truncate_csv_after_step(dir.excluded(), counters.step);
+    }
     log.line(fmt::format("resumed from the checkpoint at t = {:.6f} s, step {}", counters.time, counters.step));
   } else {
     // The case's particles are freed field by field as the solver's are made.
     ParticleArrays<D> particles = make_particle_arrays<D>(std::move(initial), settings);
     sim = std::make_unique<Simulation<D>>(settings, std::move(particles), SolverCounters{}, o.backend);
   }
+  const MpiContext& mpi = mpi_world();
+  if (mpi.active()) {
+    sim->run_in_parallel(mpi, o.rebalance);
+    log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the largest rank holds more than "
+                         "{:.0f} % over the mean; {}",
+                         mpi.size(), omp_get_max_threads(), 100 * o.rebalance, "rank 0 writes the outputs"));
+    log.line("decomposition: " + sim_load_line(*sim));
+  }
+  if (mpi.rank() != 0) return run_silent(*sim, settings.time_max);
   const double t0 = sim->counters().time;
   const std::int64_t step0 = sim->counters().step;
   Progress progress(t0, settings.time_max, !o.quiet);
@@ -289,6 +343,23 @@ void copy_motion_tables(const CaseSpec& spec, const RunDirectory& dir, RunLog& l
 
 int run_job(const RunOptions& options) {
   RunOptions o = options;
+  // A parallel run (mpirun): every rank reads the case; rank 0 alone makes
+  // and writes the run folder. The ranks agree that the preparation went
+  // well on every one before any of them starts the collective steps; after
+  // that, a rank that fails ends them all (MPI_Abort) rather than leave them
+  // waiting.
+  const MpiContext& mpi = mpi_world();
+  const bool root = mpi.rank() == 0;
+  bool agreed = false;
+  const auto disagree = [&] {
+    if (mpi.active() && !agreed) {
+      agreed = true;
+      mpi.sum(std::int64_t{1});
+    } else if (mpi.active()) {
+      std::cerr.flush();
+      mpi.abort(1);
+    }
+  };
   try {
     // A new run reads and checks the whole case before it creates anything,
     // so a bad case leaves no half-made run directory behind.
@@ -332,9 +403,10 @@ int run_job(const RunOptions& options) {
     } else {
       check_output_space(spec, settings, initial.size(), o.output_dir, o.overwrite, 0, 0.0);
     }
-    if (!o.resume) dir = std::make_unique<RunDirectory>(RunDirectory::create(o.output_dir, o.overwrite));
+    if (!o.resume && root) dir = std::make_unique<RunDirectory>(RunDirectory::create(o.output_dir, o.overwrite));
+    if (!dir) dir = std::make_unique<RunDirectory>(RunDirectory::at(o.output_dir));  // ranks > 0 write nothing
 
-    RunLog log(dir->log(), o.quiet ? nullptr : &std::cout);
+    RunLog log(root ? dir->log() : "/dev/null", o.quiet || !root ? nullptr : &std::cout);
     log.line(fmt::format("damsph {} ({}) run of {}{}", DAMSPH_VERSION, DAMSPH_GIT_HASH, case_file,
                          o.resume ? " (resume)" : ""));
     log.line(configure_threads(o.threads));
@@ -344,12 +416,12 @@ int run_job(const RunOptions& options) {
       log.line(text);
       if (o.quiet) std::cerr << text << "\n";
     }
-    if (!o.resume) {
+    if (!o.resume && root) {
       write_file_atomically(dir->case_copy(), spec.xml_text);
       copy_motion_tables(spec, *dir, log);
     }
     // The settings in force: on resume TimeMax may have changed.
-    write_file_atomically(dir->resolved(), settings_text(settings, spec));
+    if (root) write_file_atomically(dir->resolved(), settings_text(settings, spec));
     log.line(fmt::format("{}D case, dp = {} m, h = {:.6g} m, c0 = {:.4g} m/s, {} particles, TimeMax {} s, "
                          "TimeOut {} s",
                          settings.dimension, settings.dp, settings.h, settings.speed_of_sound,
@@ -368,22 +440,41 @@ int run_job(const RunOptions& options) {
     auto meta = options_meta(o, o.dp);
     meta["case_file"] = case_name;
     const CheckpointData* resume_from = o.resume ? &checkpoint : nullptr;
+    if (mpi.active()) {
+      // What a parallel run does not take yet (docs/parallel.md), refused on
+      // every rank alike, before the ranks agree.
+      std::string why;
+      if (settings.boundary == 2) why = "mDBC walls (Boundary 2): run it in one process, or with Boundary 1";
+      else if (settings.shifting != 0) why = "particle shifting (Shifting): run it in one process, or with Shifting 0";
+      else if (settings.bed_manning > 0) why = "bed friction (BedFrictionManning): run it in one process";
+      else if (o.backend != "cpu") why = "the " + o.backend + " backend: parallel runs use the cpu backend";
+      if (!why.empty()) throw std::invalid_argument("parallel runs (mpirun) do not take " + why + " yet");
+      agreed = true;
+      if (mpi.sum(std::int64_t{0}) > 0) {
+        std::cerr << "damsph: error: another rank of the parallel run could not start (its message is above)\n";
+        return 1;
+      }
+    }
     if (settings.dimension == 2)
       return run_dimension<2>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta);
     return run_dimension<3>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta);
   } catch (const CaseError& e) {
-    std::cerr << e.what() << "\n";
+    if (root) std::cerr << e.what() << "\n";
+    disagree();
     return 1;
   } catch (const IoError& e) {
     std::cerr << "damsph: error: " << e.what() << "\n";
+    disagree();
     return 1;
   } catch (const std::out_of_range&) {
     std::cerr << "damsph: error: the checkpoint in " << o.output_dir
               << " lacks a field this damsph needs (written by another version?); it cannot be "
                  "resumed\n";
+    disagree();
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "damsph: error: " << e.what() << "\n";
+    disagree();
     return 1;
   }
 }

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "backends/particle_arrays.hpp"
@@ -51,6 +53,14 @@ struct ExclusionLimits {
   Real max_displacement;  // per step (m)
 };
 
+/// A parallel run's own cells: the box [lo, hi) of the global cell grid
+/// (src/parallel/decomposition.hpp) whose particles this process owns; the
+/// others it holds are halo copies, whose rates are not computed.
+template <int D>
+struct OwnedCells {
+  int lo[D], hi[D];
+};
+
 template <int D>
 class Backend {
  public:
@@ -95,6 +105,19 @@ class Backend {
                                std::vector<ExclusionReason>& reason) = 0;
   /// Removes the particles at the given ascending indices, keeping the order of the rest.
   virtual void remove(const std::vector<std::uint32_t>& index) = 0;
+
+  /// Parallel runs (src/parallel): from the next sort on, each cell's
+  /// particles in id order (an order that does not depend on how the
+  /// particles are split over processes), and the rates of the particles
+  /// outside `owned` left out (null: all computed). Backends without it
+  /// throw std::logic_error.
+  virtual void set_parallel_cells(const OwnedCells<D>* owned) {
+    (void)owned;
+    throw std::logic_error(std::string("backend '") + name() + "' does not run in parallel runs yet");
+  }
+  /// Drops the particles outside the owned cells (after compute_rates:
+  /// their rates, and those of the rest, stay aligned with them).
+  virtual void drop_halos() { throw std::logic_error("drop_halos: not a parallel backend"); }
 };
 
 }  // namespace damsph

@@ -10,6 +10,7 @@
 #include "cli/lab_commands.hpp"
 #include "cli/map_commands.hpp"
 #include "damsph_version.hpp"
+#include "parallel/mpi_context.hpp"
 
 namespace {
 
@@ -22,6 +23,10 @@ bool parse_copies(const std::string& v, int& nx, int& ny) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun (or srun) MPI starts here, for `damsph run` on several
+  // processes; otherwise this is a world of one rank without MPI.
+  damsph::MpiContext mpi(&argc, &argv);
+  damsph::set_mpi_world(&mpi);
   CLI::App app{"damsph: SPH dam-break floods, from an XML case to hazard maps"};
   app.set_version_flag("--version", std::string(DAMSPH_VERSION " (" DAMSPH_GIT_HASH ")"));
   app.require_subcommand(1);
@@ -49,6 +54,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"mixed", "double"}));
   run_cmd->add_flag("--overwrite", run.overwrite, "Allow writing into a non-empty directory");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress bar");
+  run_cmd->add_option("--rebalance", run.rebalance,
+                      "Parallel runs (mpirun): recompute the decomposition when the largest rank's particles "
+                      "exceed the mean by more than this fraction (default 0.10)")
+      ->check(CLI::Range(0.0, 10.0));
 
   std::string info_dir;
   auto* info_cmd = app.add_subcommand("info", "Describe a run directory");
@@ -187,6 +196,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
+  if (mpi.size() > 1 && !*run_cmd) {
+    if (mpi.rank() == 0)
+      std::cerr << "damsph: only `damsph run` runs on several processes; run the other commands without mpirun\n";
+    return 2;
+  }
   if (*build_cmd) return damsph::build_job(build);
   if (*run_cmd) {
     run.resume = resume->count() > 0;

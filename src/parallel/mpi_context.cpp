@@ -169,6 +169,17 @@ std::vector<std::vector<std::byte>> MpiContext::gather(const std::vector<std::by
   return {mine};
 }
 
+namespace {
+const MpiContext* g_world = nullptr;
+}  // namespace
+
+const MpiContext& mpi_world() {
+  static MpiContext single(nullptr, nullptr);  // not launched: one rank, no MPI
+  return g_world ? *g_world : single;
+}
+
+void set_mpi_world(const MpiContext* world) { g_world = world; }
+
 void MpiContext::barrier() const {
 #ifdef DAMSPH_HAVE_MPI
   if (active_) check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");

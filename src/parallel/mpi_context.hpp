@@ -53,4 +53,9 @@ class MpiContext {
   int rank_ = 0, size_ = 1;
 };
 
+/// The process's world: the one main() made (set_mpi_world), or a world of
+/// one rank without MPI.
+const MpiContext& mpi_world();
+void set_mpi_world(const MpiContext* world);
+
 }  // namespace damsph

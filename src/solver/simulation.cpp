@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -122,7 +124,12 @@ void Simulation<D>::record_gauges(RunObserver<D>& observer) {
     if (dt > 0) gauge_next_[g] = static_cast<std::int64_t>(std::floor((t - gauge.start + eps) / dt)) + 1;
     due.push_back(g);
   }
-  if (!due.empty()) observer.on_gauges(*this, due);
+  if (due.empty()) return;
+  if (parallel_) {
+    particles();  // collective: the whole run on rank 0
+    if (parallel_->mpi().rank() != 0) return;
+  }
+  observer.on_gauges(*this, due);
 }
 
 template <int D>
@@ -135,12 +142,53 @@ void Simulation<D>::place_boundaries(double t) {
 
 template <int D>
 void Simulation<D>::evaluate_rates(RateSummary* summary) {
+  if (parallel_) {
+    // Own particles only between evaluations: migrate them, rebalance at
+    // the start of a step if the loads call for it, add the halo copies.
+    const auto e0 = std::chrono::steady_clock::now();
+    ParticleArrays<D>& p = backend_->host_particles();
+    parallel_->migrate(p);
+    if (summary) {
+      const std::string line = parallel_->rebalance_if_needed(p, counters_.time, counters_.step);
+      if (!line.empty()) pending_log_.push_back(line);
+    }
+    const ExchangeReport halo = parallel_->attach_halos(p);
+    exchange_.halo_particles += static_cast<double>(halo.particles);
+    exchange_.halo_bytes += static_cast<double>(halo.bytes);
+    exchange_.evaluations += 1;
+    backend_->sync_to_device();
+    const CellBox<D>& box = parallel_->decomposition().boxes[static_cast<std::size_t>(parallel_->mpi().rank())];
+    OwnedCells<D> owned;
+    for (int a = 0; a < D; ++a) owned.lo[a] = box.lo[a], owned.hi[a] = box.hi[a];
+    backend_->set_parallel_cells(&owned);
+    exchange_.seconds += seconds_since(e0);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   backend_->sort(grid_shape());
   const auto t1 = std::chrono::steady_clock::now();
-  const RateSummary s = backend_->compute_rates(physics_);
+  RateSummary s = backend_->compute_rates(physics_);
   phase_times_.neighbours += std::chrono::duration<double>(t1 - t0).count();
   phase_times_.forces += seconds_since(t1);
+  if (parallel_) {
+    // The bad particle by id: dropping the halo copies moves the indices.
+    const std::int64_t bad_id =
+        s.non_finite >= 0 ? std::int64_t{backend_->host_particles().id[static_cast<std::size_t>(s.non_finite)]} : -1;
+    backend_->drop_halos();
+    if (bad_id >= 0) {
+      const auto& ids = backend_->host_particles().id;
+      s.non_finite = std::find(ids.begin(), ids.end(), static_cast<std::uint32_t>(bad_id)) - ids.begin();
+    }
+    // The whole run's limits: minima and maxima do not depend on the order.
+    const MpiContext& mpi = parallel_->mpi();
+    s.min_force_dt = mpi.min(s.min_force_dt);
+    s.min_courant_dt = mpi.min(s.min_courant_dt);
+    s.max_acceleration = -mpi.min(-s.max_acceleration);
+    if (mpi.sum(std::int64_t{s.non_finite >= 0}) > 0 && s.non_finite < 0)
+      throw SimulationFailure(fmt::format(
+          "numerical blow-up at step {}, t = {:.6g} s on another rank of the parallel run (its message names "
+          "the particles). Results written so far are intact.",
+          counters_.step, counters_.time));
+  }
   if (s.non_finite >= 0) fail_non_finite(s.non_finite, "rates");
   if (summary) *summary = s;
 }
@@ -163,6 +211,7 @@ StepReport Simulation<D>::step() {
   const auto start = std::chrono::steady_clock::now();
   const double rates_before = phase_times_.neighbours + phase_times_.forces;
   step_recorded_ = false;
+  gathered_valid_ = false;
   RateSummary rates;
   evaluate_rates(&rates);
   const std::int64_t clamped_before = counters_.dt_clamped;
@@ -193,8 +242,9 @@ StepReport Simulation<D>::step() {
   counters_.last_dt = dt;
   place_boundaries(counters_.time);
   pending_exclusions_ = exclude_particles();
-  last_report_ = StepReport{counters_.step, counters_.time, dt, backend_->size(),
-                            counters_.excluded_fluid, pending_exclusions_.size(),
+  if (parallel_) total_size_ = static_cast<std::size_t>(parallel_->mpi().sum(static_cast<std::int64_t>(backend_->size())));
+  last_report_ = StepReport{counters_.step, counters_.time, dt, total_size(),
+                            counters_.excluded_fluid, static_cast<std::size_t>(global_pending_),
                             counters_.dt_clamped != clamped_before};
   step_recorded_ = true;
   phase_times_.integration +=
@@ -207,7 +257,14 @@ template <int D>
 void Simulation<D>::check_exclusion_limit() const {
   const double fraction = static_cast<double>(counters_.excluded_fluid) /
                           static_cast<double>(std::max<std::int64_t>(initial_fluid_, 1));
-  if (fraction <= settings_.parts_out_max || pending_exclusions_.empty()) return;
+  if (fraction <= settings_.parts_out_max || global_pending_ == 0) return;
+  if (pending_exclusions_.empty())  // a parallel run: this rank excluded none this step
+    throw SimulationFailure(fmt::format(
+        "step {}, t = {:.6g} s: {} of {} fluid particles ({:.1f} %) have been excluded, more than "
+        "PartsOutMax = {:.1f} % (excluded.csv lists them). Check the simulation domain and the time step "
+        "(CFLnumber), or raise PartsOutMax.",
+        counters_.step, counters_.time, counters_.excluded_fluid, initial_fluid_, 100 * fraction,
+        100 * settings_.parts_out_max));
   const ExcludedParticle& e = pending_exclusions_.back();
   throw SimulationFailure(fmt::format(
       "step {}, t = {:.6g} s: {} of {} fluid particles ({:.1f} %) have been excluded, more than "
@@ -226,6 +283,22 @@ std::vector<ExcludedParticle> Simulation<D>::exclude_particles() {
   std::vector<ExclusionReason> reason;
   backend_->flag_exclusions(limits, index, reason);
   std::vector<ExcludedParticle> out;
+  if (parallel_) {
+    // Every rank learns of a blow-up and of the run's exclusions together.
+    const MpiContext& mpi = parallel_->mpi();
+    const bool bad = std::find(reason.begin(), reason.end(), ExclusionReason::NotFinite) != reason.end();
+    if (mpi.sum(std::int64_t{bad}) > 0 && !bad)
+      throw SimulationFailure(fmt::format(
+          "numerical blow-up at step {}, t = {:.6g} s on another rank of the parallel run (its message names "
+          "the particles). Results written so far are intact.",
+          counters_.step, counters_.time));
+    if (!bad) {
+      global_pending_ = mpi.sum(static_cast<std::int64_t>(index.size()));
+      counters_.excluded_fluid += global_pending_ - static_cast<std::int64_t>(index.size());
+    }
+  } else {
+    global_pending_ = static_cast<std::int64_t>(index.size());
+  }
   if (index.empty()) return out;
   backend_->sync_to_host();
   const ParticleArrays<D>& p = backend_->host_particles();
@@ -280,33 +353,99 @@ void Simulation<D>::fail_non_finite(std::int64_t index, const char* stage) {
 template <int D>
 const ParticleArrays<D>& Simulation<D>::particles() {
   backend_->sync_to_host();
-  return backend_->host_particles();
+  if (!parallel_) return backend_->host_particles();
+  if (!gathered_valid_) {  // collective
+    gathered_ = parallel_->gather(backend_->host_particles());
+    gathered_valid_ = true;
+  }
+  return gathered_;
+}
+
+template <int D>
+void Simulation<D>::run_in_parallel(const MpiContext& mpi, double rebalance_threshold) {
+  if (physics_.walls.model == BoundaryModel::Mdbc)
+    throw std::invalid_argument("parallel runs (mpirun) do not take mDBC walls (Boundary 2) yet: run it in one "
+                                "process, or with Boundary 1 (docs/parallel.md)");
+  if (physics_.shifting.mode != ShiftingMode::None)
+    throw std::invalid_argument("parallel runs (mpirun) do not take particle shifting (Shifting) yet: run it in "
+                                "one process, or with Shifting 0 (docs/parallel.md)");
+  if (physics_.bed_friction.manning > 0)
+    throw std::invalid_argument("parallel runs (mpirun) do not take bed friction (BedFrictionManning) yet: run it "
+                                "in one process (docs/parallel.md)");
+  if (std::string(backend_->name()) != "cpu")
+    throw std::invalid_argument(std::string("parallel runs (mpirun) run the cpu backend only (not ") +
+                                backend_->name() + ") yet (docs/parallel.md)");
+  parallel_ = std::make_unique<ParallelDomain<D>>(mpi, grid_shape_, rebalance_threshold);
+  backend_->sync_to_host();
+  ParticleArrays<D>& p = backend_->host_particles();
+  total_size_ = p.size();
+  if (mpi.rank() != 0) p.resize(0);  // rank 0 hands them out
+  parallel_->distribute(p);
+  backend_->sync_to_device();
+  gathered_valid_ = false;
+}
+
+template <int D>
+std::vector<ExcludedParticle> Simulation<D>::gathered_exclusions() const {
+  static_assert(std::is_trivially_copyable_v<ExcludedParticle>);
+  std::vector<std::byte> mine(pending_exclusions_.size() * sizeof(ExcludedParticle));
+  if (!mine.empty()) std::memcpy(mine.data(), pending_exclusions_.data(), mine.size());
+  std::vector<ExcludedParticle> all;
+  for (const auto& bytes : parallel_->mpi().gather(mine)) {
+    const std::size_t n = bytes.size() / sizeof(ExcludedParticle);
+    const std::size_t first = all.size();
+    all.resize(first + n);
+    if (n) std::memcpy(all.data() + first, bytes.data(), bytes.size());
+  }
+  std::sort(all.begin(), all.end(), [](const ExcludedParticle& a, const ExcludedParticle& b) { return a.id < b.id; });
+  return all;
+}
+
+template <int D>
+void Simulation<D>::share_out(RunObserver<D>& observer) {
+  // After a step, in a parallel run: the exclusions and the log lines to rank 0.
+  const bool rank0 = !parallel_ || parallel_->mpi().rank() == 0;
+  if (parallel_) {
+    if (global_pending_ > 0) {
+      const std::vector<ExcludedParticle> all = gathered_exclusions();
+      if (rank0 && !all.empty()) observer.on_exclusions(all);
+    }
+  } else if (!pending_exclusions_.empty()) {
+    observer.on_exclusions(pending_exclusions_);
+  }
+  if (rank0)
+    for (const std::string& line : pending_log_) observer.on_log(line);
+  pending_log_.clear();
+  if (rank0) observer.on_step(last_report_);
 }
 
 template <int D>
 RunOutcome Simulation<D>::run(RunObserver<D>& observer, double time_max) {
   const double out = settings_.time_out;
   const double eps = 1e-9 * out;
+  const bool rank0 = !parallel_ || parallel_->mpi().rank() == 0;
+  const auto output = [&](std::int64_t index) {
+    if (parallel_) particles();  // collective: the whole run on rank 0
+    if (rank0) observer.on_output(*this, index);
+  };
   if (counters_.snapshots == 0) {
     counters_.next_output = 1;
     counters_.snapshots = 1;
     record_gauges(observer);
-    observer.on_output(*this, 0);
+    output(0);
   }
   while (counters_.time < time_max - eps) {
-    if (observer.should_stop()) return RunOutcome::Interrupted;
+    bool stop = observer.should_stop();
+    if (parallel_) stop = parallel_->mpi().sum(std::int64_t{stop}) > 0;  // every rank stops together
+    if (stop) return RunOutcome::Interrupted;
     try {
       step();
     } catch (const SimulationFailure&) {
       // A step that completed but lost too many particles is still recorded.
-      if (step_recorded_) {
-        if (!pending_exclusions_.empty()) observer.on_exclusions(pending_exclusions_);
-        observer.on_step(last_report_);
-      }
+      if (step_recorded_) share_out(observer);
       throw;
     }
-    if (!pending_exclusions_.empty()) observer.on_exclusions(pending_exclusions_);
-    observer.on_step(last_report_);
+    share_out(observer);
     record_gauges(observer);
     const bool on_grid = counters_.time >= static_cast<double>(counters_.next_output) * out - eps;
     const bool last = counters_.time >= time_max - eps;
@@ -315,7 +454,7 @@ RunOutcome Simulation<D>::run(RunObserver<D>& observer, double time_max) {
       // output grid where it is, so that a longer, resumed run keeps it.
       if (on_grid)
         counters_.next_output = static_cast<std::int64_t>(std::floor((counters_.time + eps) / out)) + 1;
-      observer.on_output(*this, counters_.snapshots++);
+      output(counters_.snapshots++);
     }
   }
   return RunOutcome::Completed;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "backends/backend.hpp"
+#include "parallel/domain.hpp"
 #include "physics/parameters.hpp"
 #include "solver/settings.hpp"
 
@@ -86,6 +87,8 @@ class RunObserver {
     (void)due;
   }
   virtual bool should_stop() { return false; }
+  /// A line for the run's log (a parallel run's rebalancing).
+  virtual void on_log(const std::string& line) { (void)line; }
 };
 
 enum class RunOutcome { Completed, Interrupted };
@@ -123,6 +126,27 @@ class Simulation {
   /// Neighbour cells: 1 for cells of 2h (3^D searched), 2 for cells of h (5^D).
   int cell_reach() const { return grid_shape_.reach; }
 
+  /// Runs this simulation as one rank of a parallel run (docs/parallel.md).
+  /// Every rank constructs it with the whole case; this keeps the rank's
+  /// share (rank 0 hands each particle to its owner). From then on step()
+  /// and run() are collective, particles() is the whole run's on rank 0 (in
+  /// id order) and empty elsewhere, and only rank 0 calls the observer's
+  /// on_output, on_step, on_exclusions, on_gauges and on_log. Throws
+  /// std::invalid_argument for what parallel runs do not take yet (mDBC
+  /// walls, shifting, bed friction, another backend than cpu).
+  void run_in_parallel(const MpiContext& mpi, double rebalance_threshold = 0.10);
+  bool parallel() const { return parallel_ != nullptr; }
+  /// The run's particle count (every rank's, summed, in a parallel run: as
+  /// of the last step).
+  std::size_t total_size() const { return parallel_ ? total_size_ : size(); }
+  /// Halo particles and bytes this rank sent per evaluation of the rates,
+  /// averaged since the start; the seconds spent exchanging.
+  struct ExchangeStats {
+    double halo_particles = 0, halo_bytes = 0, seconds = 0;
+    std::int64_t evaluations = 0;
+  };
+  const ExchangeStats& exchange_stats() const { return exchange_; }
+
  private:
   void setup();
   void place_boundaries(double t);
@@ -148,6 +172,16 @@ class Simulation {
   std::vector<std::int64_t> gauge_next_;  // per gauge: its next row is due at start + next * dt
   PhaseTimes phase_times_;
   bool step_recorded_ = false;  // last_report_ and pending_exclusions_ describe a finished step
+  // Parallel runs.
+  std::unique_ptr<ParallelDomain<D>> parallel_;
+  ParticleArrays<D> gathered_;   // rank 0: the whole run's particles at the last output
+  bool gathered_valid_ = false;
+  std::int64_t global_pending_ = 0;  // exclusions of the last step, all ranks
+  std::size_t total_size_ = 0;
+  std::vector<std::string> pending_log_;
+  ExchangeStats exchange_;
+  void share_out(RunObserver<D>& observer);
+  std::vector<ExcludedParticle> gathered_exclusions() const;
 };
 
 extern template class Simulation<2>;

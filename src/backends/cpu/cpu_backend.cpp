@@ -63,6 +63,25 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
     sort_into_cells(particles_.position.data(), count, occupied, grid_, order,
                     reinterpret_cast<std::uint32_t*>(d.pressure_term.data()));
   });
+  if (parallel_) {
+    // Each cell's particles by id: the order one process and any number of
+    // processes give alike (the sort above keeps the arrays' order, which
+    // depends on where the particles came from). Nearly sorted already from
+    // the last step: insertion sort.
+    const std::uint32_t* id = particles_.id.data();
+    const std::int64_t cells = static_cast<std::int64_t>(grid_.begin.size()) - 1;
+#pragma omp parallel for schedule(dynamic, 1024) if (n >= kMinParallelSize)
+    for (std::int64_t c = 0; c < cells; ++c) {
+      std::uint32_t* first = order + grid_.begin[c];
+      std::uint32_t* last = order + grid_.begin[c + 1];
+      for (std::uint32_t* k = first + 1; k < last; ++k) {
+        const std::uint32_t v = *k;
+        std::uint32_t* j = k;
+        for (; j > first && id[*(j - 1)] > id[v]; --j) *j = *(j - 1);
+        *j = v;
+      }
+    }
+  }
   // Each field is gathered into a scratch and copied back: no second copy
   // of the fields. The scratch is the fast loop's per-axis copy of the
   // positions (D doubles per particle, rewritten by compute_rates before it
@@ -96,6 +115,21 @@ void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
       for (std::int64_t k = 0; k < n; ++k) data[k] = out[k];
     }
   });
+  if (parallel_) {
+    // The halo copies: outside the own cells (they were placed there by
+    // ParallelDomain::attach_halos, and nothing has moved since).
+    halo_.assign(count, 0);
+#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
+    for (std::int64_t k = 0; k < n; ++k) {
+      bool inside = true;
+      for (int a = 0; a < D; ++a) {
+        const int c = shape.coordinate(particles_.position[k][a], a);
+        inside = inside && c >= owned_.lo[a] && c < owned_.hi[a];
+      }
+      halo_[k] = inside ? 0 : 1;
+    }
+    fast_.skip = halo_.data();
+  }
 }
 
 template <int D>
@@ -159,6 +193,8 @@ void CpuBackend<D>::extrapolate_walls(const PhysicsParams<D>& params) {
 
 template <int D>
 RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
+  if (parallel_ && (params.walls.model == BoundaryModel::Mdbc || params.bed_friction.manning > 0))
+    throw std::logic_error("parallel runs do not take mDBC walls or bed friction yet");
   if (params.walls.model == BoundaryModel::Mdbc) extrapolate_walls(params);
   RateSummary s = params.pair_precision == PairPrecision::Mixed ? rates_in<float>(params) : rates_in<Real>(params);
   if (params.bed_friction.manning > 0) {
@@ -330,6 +366,42 @@ void CpuBackend<D>::flag_exclusions(const ExclusionLimits<D>& limits,
 template <int D>
 void CpuBackend<D>::remove(const std::vector<std::uint32_t>& index) {
   particles_.remove(index);
+}
+
+template <int D>
+void CpuBackend<D>::set_parallel_cells(const OwnedCells<D>* owned) {
+  parallel_ = owned != nullptr;
+  if (owned) owned_ = *owned;
+  halo_.clear();
+  fast_.skip = nullptr;
+  // The gather loop (the one that leaves the halo copies out): every
+  // particle's sum in its neighbours' order, as in one process.
+  if (parallel_) force_loop_ = CpuForceLoop::Fast;
+}
+
+template <int D>
+void CpuBackend<D>::drop_halos() {
+  if (!parallel_ || halo_.size() != particles_.size()) throw std::logic_error("drop_halos before a parallel sort");
+  const std::size_t n = particles_.size();
+  std::size_t kept = 0;
+  const auto compact = [&](auto& field) {
+    if (field.size() != n) return;
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!halo_[i]) field[out++] = field[i];
+    field.resize(out);
+    kept = out;
+  };
+  ParticleArrays<D>::for_each_carried_field(particles_, particles_, [&](auto& f, auto&) { compact(f); });
+  particles_.visit_derived([&](auto& d) {
+    compact(d.sound_speed);
+    compact(d.pressure_term);
+    compact(d.rate);
+  });
+  if (kept != n - static_cast<std::size_t>(std::count(halo_.begin(), halo_.end(), std::uint8_t{1})))
+    throw std::logic_error("drop_halos: fields of different sizes");
+  halo_.assign(kept, 0);
+  fast_.skip = nullptr;
 }
 
 template class CpuBackend<2>;

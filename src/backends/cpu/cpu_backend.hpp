@@ -51,6 +51,8 @@ class CpuBackend final : public Backend<D> {
   void flag_exclusions(const ExclusionLimits<D>& limits, std::vector<std::uint32_t>& index,
                        std::vector<ExclusionReason>& reason) override;
   void remove(const std::vector<std::uint32_t>& index) override;
+  void set_parallel_cells(const OwnedCells<D>* owned) override;
+  void drop_halos() override;
 
   const CellGrid<D>& grid() const { return grid_; }
   CpuForceLoop force_loop() const { return force_loop_; }
@@ -67,6 +69,10 @@ class CpuBackend final : public Backend<D> {
   FastRatesScratch<D> fast_;
   std::vector<Vec<D>> shift_;  // compute_shifting's displacements, per particle
   CpuForceLoop force_loop_ = default_cpu_force_loop();
+  // Parallel runs: own cells, and per particle (after a sort) 1 for a halo copy.
+  bool parallel_ = false;
+  OwnedCells<D> owned_{};
+  std::vector<std::uint8_t> halo_;
 };
 
 extern template class CpuBackend<2>;

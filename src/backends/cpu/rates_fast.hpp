@@ -33,6 +33,9 @@ struct FastRatesScratch {
   // The pair-once loop only: 1 for the fluid particles within the support
   // of a boundary particle (1 byte per particle: written without atomics).
   std::vector<std::uint8_t> near_boundary;
+  // Parallel runs: 1 for a halo copy, whose rates are left at zero and out
+  // of the reductions (null: none).
+  const std::uint8_t* skip = nullptr;
 };
 
 /// Whether particle j is fluid, from the kind array (ParticleKind::Fluid is
@@ -641,6 +644,11 @@ RateSummary compute_rates_fast(ParticleArrays<D>& p, const CellGrid<D>& grid,
 #pragma omp for schedule(dynamic, 512) reduction(min : min_force_dt, min_courant_dt) \
     reduction(max : max_acc, non_finite)
     for (std::int64_t i = 0; i < n; ++i) {
+      if (scratch.skip && scratch.skip[i]) {
+        d.rate[i].acceleration = Vec<D, T>::zero();
+        d.rate[i].density_rate = T(0);
+        continue;
+      }
       const Vec<D> ri = position[i];
       Rates<D> rates = zero_rates<D>();
       bool mirror_pass = false;
