@@ -297,7 +297,7 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   log.line(fmt::format("finished: {} particles, {} steps ({} this session) to t = {:.6f} s in {:.1f} s "
                        "wall, {:.3g} particle-steps/s; {} fluid particles excluded; dt raised to "
                        "DtMin in {} steps",
-                       sim->size(), c.step, c.step - step0, c.time, wall, rate, c.excluded_fluid,
+                       sim->total_size(), c.step, c.step - step0, c.time, wall, rate, c.excluded_fluid,
                        c.dt_clamped));
   log.line(fmt::format("outputs in {}: {} snapshots (snapshots/*.h5), ParaView: open {} "
                        "(Xdmf3 reader, 'Point Gaussian' representation); steps.csv, excluded.csv, run.log",
