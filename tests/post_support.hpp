@@ -6,6 +6,8 @@
 
 #include "io/run_directory.hpp"
 #include "io/snapshot.hpp"
+#include "post/column_fields.hpp"
+#include "post/snapshot_series.hpp"
 
 namespace damsph::testing {
 
@@ -32,6 +34,27 @@ inline SnapshotData uniform_layer(double dp, double h, double x0, double y0, int
         s.kind.push_back(ParticleKind::Fluid);
       }
   return s;
+}
+
+/// The constants of a 3D run of spacing dp and smoothing length h (rho0 1000).
+inline RunConstants column_constants(double dp, double h) {
+  RunConstants c;
+  c.dimension = 3;
+  c.dp = dp;
+  c.h = h;
+  c.rho0 = 1000;
+  return c;
+}
+
+/// Column fields on g of the given depths and speeds (the velocity along x).
+inline ColumnFields fields_of(const GridSpec& g, const std::vector<double>& depth,
+                              const std::vector<double>& speed) {
+  ColumnFields f{Raster(g), Raster(g), Raster(g), Raster(g), Raster(g)};
+  f.depth.values = depth;
+  f.speed.values = speed;
+  f.velocity_x.values = speed;
+  for (std::size_t k = 0; k < depth.size(); ++k) f.unit_discharge.values[k] = depth[k] * speed[k];
+  return f;
 }
 
 /// Appends a fixed boundary particle at p.

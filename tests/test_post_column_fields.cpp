@@ -15,14 +15,7 @@ namespace {
 
 using testing::uniform_layer;
 
-RunConstants constants(double dp, double h) {
-  RunConstants c;
-  c.dimension = 3;
-  c.dp = dp;
-  c.h = h;
-  c.rho0 = 1000;
-  return c;
-}
+RunConstants constants(double dp, double h) { return testing::column_constants(dp, h); }
 
 TEST(PostColumnFields, UniformLayerHasItsDepthAndVelocity) {
   const double dp = 0.01, h = 1.5 * dp;

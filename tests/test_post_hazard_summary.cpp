@@ -13,14 +13,7 @@
 namespace damsph {
 namespace {
 
-ColumnFields fields_of(const GridSpec& g, const std::vector<double>& depth, const std::vector<double>& speed) {
-  ColumnFields f{Raster(g), Raster(g), Raster(g), Raster(g), Raster(g)};
-  f.depth.values = depth;
-  f.speed.values = speed;
-  f.velocity_x.values = speed;
-  for (std::size_t k = 0; k < depth.size(); ++k) f.unit_discharge.values[k] = depth[k] * speed[k];
-  return f;
-}
+using testing::fields_of;
 
 TEST(PostHazardSummary, AreasPerClassOfAMapOfKnownClasses) {
   GridSpec g;

@@ -16,17 +16,9 @@
 namespace damsph {
 namespace {
 
-using testing::uniform_layer;
+using testing::fields_of;
 
-ColumnFields fields_of(const GridSpec& g, const std::vector<double>& depth,
-                       const std::vector<double>& speed) {
-  ColumnFields f{Raster(g), Raster(g), Raster(g), Raster(g), Raster(g)};
-  f.depth.values = depth;
-  f.speed.values = speed;
-  f.velocity_x.values = speed;
-  for (std::size_t k = 0; k < depth.size(); ++k) f.unit_discharge.values[k] = depth[k] * speed[k];
-  return f;
-}
+using testing::uniform_layer;
 
 TEST(PostMapEnvelope, IsTheMaximumOfAKnownSeriesAndTheFirstWetInstant) {
   GridSpec g;

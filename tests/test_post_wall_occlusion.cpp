@@ -19,14 +19,7 @@ using testing::uniform_layer;
 constexpr double kDp = 0.01;
 constexpr double kH = 1.5 * kDp;
 
-RunConstants constants() {
-  RunConstants c;
-  c.dimension = 3;
-  c.dp = kDp;
-  c.h = kH;
-  c.rho0 = 1000;
-  return c;
-}
+RunConstants constants() { return testing::column_constants(kDp, kH); }
 
 void add_wall_and_floor(SnapshotData& s, double xw, double y0, double y1, int layers, double gap,
                         double x0, double x1) {
