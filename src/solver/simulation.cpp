@@ -211,7 +211,10 @@ StepReport Simulation<D>::step() {
   const auto start = std::chrono::steady_clock::now();
   const double rates_before = phase_times_.neighbours + phase_times_.forces;
   step_recorded_ = false;
-  gathered_valid_ = false;
+  if (gathered_valid_) {  // the last output's copy of the whole run (rank 0): not kept while stepping
+    gathered_ = ParticleArrays<D>{};
+    gathered_valid_ = false;
+  }
   RateSummary rates;
   evaluate_rates(&rates);
   const std::int64_t clamped_before = counters_.dt_clamped;
