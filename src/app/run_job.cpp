@@ -393,6 +393,22 @@ int run_job(const RunOptions& options) {
     SolverSettings settings = resolve_settings(spec, initial);
     if (o.tmax > 0) settings.time_max = o.tmax;
     settings.pair_precision = o.precision == "double" ? 1 : 2;
+    if (mpi.active()) {
+      // What a parallel run does not take yet (docs/parallel.md), refused on
+      // every rank alike, before the ranks agree.
+      std::string what, instead;
+      if (settings.boundary == 2) what = "mDBC walls (Boundary 2)", instead = "or with Boundary 1";
+      else if (settings.shifting != 0) what = "particle shifting (Shifting)", instead = "or with Shifting 0";
+      else if (settings.bed_manning > 0) what = "bed friction (BedFrictionManning)", instead = "or without it";
+      else if (o.backend != "cpu") what = "the " + o.backend + " backend", instead = "or with --backend cpu";
+      if (!what.empty()) {
+        if (root)
+          std::cerr << "damsph: error: " << case_file << ": parallel runs (mpirun) do not take " << what
+                    << " yet; run it without mpirun, " << instead << " (docs/parallel.md)\n";
+        disagree();
+        return 1;
+      }
+    }
     if (o.resume) {
       const auto written = checkpoint.integers.find("snapshots");
       const auto time = checkpoint.reals.find("time");
@@ -441,14 +457,6 @@ int run_job(const RunOptions& options) {
     meta["case_file"] = case_name;
     const CheckpointData* resume_from = o.resume ? &checkpoint : nullptr;
     if (mpi.active()) {
-      // What a parallel run does not take yet (docs/parallel.md), refused on
-      // every rank alike, before the ranks agree.
-      std::string why;
-      if (settings.boundary == 2) why = "mDBC walls (Boundary 2): run it in one process, or with Boundary 1";
-      else if (settings.shifting != 0) why = "particle shifting (Shifting): run it in one process, or with Shifting 0";
-      else if (settings.bed_manning > 0) why = "bed friction (BedFrictionManning): run it in one process";
-      else if (o.backend != "cpu") why = "the " + o.backend + " backend: parallel runs use the cpu backend";
-      if (!why.empty()) throw std::invalid_argument("parallel runs (mpirun) do not take " + why + " yet");
       agreed = true;
       if (mpi.sum(std::int64_t{0}) > 0) {
         std::cerr << "damsph: error: another rank of the parallel run could not start (its message is above)\n";

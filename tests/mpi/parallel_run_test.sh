@@ -89,4 +89,14 @@ bad = [f for f in a.keys() if not np.array_equal(a[f][:][ia], b[f][:][ib])]
 print("resumed on 3 ranks: final snapshot", os.path.basename(last), "equal to 1 rank's" if not bad else "differs: " + ", ".join(bad))
 sys.exit(1 if bad else 0)
 PY
+# What parallel runs do not take yet is refused on every rank, at once and
+# with the reason, not left to hang (mDBC walls here).
+src=$(dirname "$0")/../../validation/cases/martin-moyce-n2-1.xml
+sed 's|<parameters>|<parameters><parameter key="Boundary" value="2" />|' "$src" > "$work/mdbc.xml"
+if timeout 60 "$mpiexec" -np 2 --oversubscribe "$damsph" run "$work/mdbc.xml" -o "$work/mdbc" -q > "$work/mdbc.log" 2>&1; then
+  echo "FAIL: an mDBC case ran under mpirun"; exit 1
+fi
+grep -q "do not take mDBC walls" "$work/mdbc.log" || { echo "FAIL: no reason given"; cat "$work/mdbc.log"; exit 1; }
+[ ! -e "$work/mdbc" ] || { echo "FAIL: the refused run left a folder"; exit 1; }
+echo "mDBC under mpirun: refused with the reason"
 echo "PASS"
