@@ -1,6 +1,8 @@
 // `damsph run`: a case from XML to a run directory of snapshots, logs and a
 // checkpoint; or the continuation of an interrupted run (--resume).
 #include <csignal>
+#include <cmath>
+#include <cstdlib>
 #include <omp.h>
 #include <cstdio>
 #include <filesystem>
@@ -253,8 +255,8 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   if (mpi.active()) {
     sim->run_in_parallel(mpi, o.rebalance);
     log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the largest rank holds more than "
-                         "{:.0f} % over the mean; {}",
-                         mpi.size(), omp_get_max_threads(), 100 * o.rebalance, "rank 0 writes the outputs"));
+                         "{:.0f} % over the mean; rank 0 writes the outputs",
+                         mpi.size(), omp_get_max_threads(), 100 * o.rebalance));
     log.line("decomposition: " + sim_load_line(*sim));
   }
   if (mpi.rank() != 0) return run_silent(*sim, settings.time_max);

@@ -108,9 +108,11 @@ class Backend {
 
   /// Parallel runs (src/parallel): from the next sort on, each cell's
   /// particles in id order (an order that does not depend on how the
-  /// particles are split over processes), and the rates of the particles
-  /// outside `owned` left out (null: all computed). Backends without it
-  /// throw std::logic_error.
+  /// particles are split over processes), and the particles outside `owned`
+  /// (halo copies) left out of the reductions (null: none). With the same
+  /// order in every cell, each own particle's sums run in the order one
+  /// process gives them: N processes give one process's result to the bit.
+  /// Backends without it throw std::logic_error.
   virtual void set_parallel_cells(const OwnedCells<D>* owned) {
     (void)owned;
     throw std::logic_error(std::string("backend '") + name() + "' does not run in parallel runs yet");

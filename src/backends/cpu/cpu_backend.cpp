@@ -370,13 +370,18 @@ void CpuBackend<D>::remove(const std::vector<std::uint32_t>& index) {
 
 template <int D>
 void CpuBackend<D>::set_parallel_cells(const OwnedCells<D>* owned) {
+  if (!parallel_) serial_loop_ = force_loop_;
   parallel_ = owned != nullptr;
   if (owned) owned_ = *owned;
   halo_.clear();
   fast_.skip = nullptr;
-  // The gather loop (the one that leaves the halo copies out): every
-  // particle's sum in its neighbours' order, as in one process.
-  if (parallel_) force_loop_ = CpuForceLoop::Fast;
+  // The fast gather loop and the pair-once loop leave the halo copies out
+  // of their reductions; both sum each particle's terms in an order fixed
+  // by the cells (pair-once: by tiles of the global grid, not by threads),
+  // so with each cell's particles by id an own particle's sums are one
+  // process's. The reference loop (tests only) does not take the copies
+  // out: the fast gather loop instead.
+  force_loop_ = parallel_ && serial_loop_ == CpuForceLoop::Reference ? CpuForceLoop::Fast : serial_loop_;
 }
 
 template <int D>

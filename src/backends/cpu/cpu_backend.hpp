@@ -73,6 +73,7 @@ class CpuBackend final : public Backend<D> {
   bool parallel_ = false;
   OwnedCells<D> owned_{};
   std::vector<std::uint8_t> halo_;
+  CpuForceLoop serial_loop_ = force_loop_;  // the loop outside parallel runs
 };
 
 extern template class CpuBackend<2>;

@@ -552,6 +552,14 @@ RateSummary compute_rates_pair_once(ParticleArrays<D>& p, const CellGrid<D>& gri
     reduction(max : max_acc, non_finite, max_sound_mu)
     for (std::int64_t i = 0; i < n; ++i) {
       if (!is_fluid(kind, static_cast<std::uint32_t>(i))) continue;
+      // A parallel run's halo copy: its sums lack the pairs beyond the halo
+      // (its owner has them), so it stays out of the reductions; its sound
+      // speed is its owner's, and the largest c + mu over the ranks is the
+      // largest over all pairs (CpuBackend::set_parallel_cells).
+      if (scratch.skip && scratch.skip[i]) {
+        if (Real(sound[i]) > max_sound_mu) max_sound_mu = Real(sound[i]);
+        continue;
+      }
       const Vec<D> acc = vec_cast<Real>(d.rate[i].acceleration) + params.gravity;
       d.rate[i].acceleration = vec_cast<T>(acc);
       const Real acc_mag = norm(acc);
