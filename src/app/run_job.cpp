@@ -461,7 +461,7 @@ int run_job(const RunOptions& options) {
     if (mpi.active()) {
       agreed = true;
       if (mpi.sum(std::int64_t{0}) > 0) {
-        std::cerr << "damsph: error: another rank of the parallel run could not start (its message is above)\n";
+        if (root) std::cerr << "damsph: error: another rank of the parallel run could not start (its message is above)\n";
         return 1;
       }
     }
