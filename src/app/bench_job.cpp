@@ -4,7 +4,10 @@
 // particle-step and particle-steps per second, per phase and in total, the
 // peak RSS, and for the CUDA backend the GPU memory per particle
 // (cudaMemGetInfo).
+#include <omp.h>
 #include <sys/resource.h>
+
+#include <cstdio>
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +27,7 @@
 #include "case/particle_builder.hpp"
 #include "case/settings_resolver.hpp"
 #include "neighbors/pair_count.hpp"
+#include "parallel/mpi_context.hpp"
 #include "solver/physics_setup.hpp"
 #include "solver/simulation.hpp"
 
@@ -44,6 +48,10 @@ struct BenchRun {
   int cell_reach = 0;
   PhaseTimes phases;
   double gpu_bytes = 0;  // device memory the backend took (after its first step)
+  // Parallel runs (mpirun): all ranks' halo particles and bytes sent per
+  // evaluation of the forces, and the slowest rank's seconds in exchanges.
+  int ranks = 1;
+  double halo_particles = 0, halo_bytes = 0, exchange_seconds = 0;
 };
 
 /// The case's particles are freed once the solver has its own, as `damsph
@@ -55,8 +63,11 @@ BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, Initial
   // The case's particles are freed field by field as the solver's are made.
   ParticleArrays<D> particles = make_particle_arrays<D>(std::move(initial), settings);
   Simulation<D> sim(settings, std::move(particles), SolverCounters{}, o.backend);
+  const MpiContext& mpi = mpi_world();
+  if (mpi.active()) sim.run_in_parallel(mpi);
   sim.step();  // warm-up: first touch of memory, thread start, cub's temporary storage
   BenchRun r;
+  const auto exchanged = sim.exchange_stats();
   r.gpu_bytes = gpu ? gpu_bytes_used() - used_before : 0;
   const PhaseTimes before = sim.phase_times();
   const std::int64_t step0 = sim.counters().step;
@@ -64,7 +75,7 @@ BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, Initial
   const auto start = std::chrono::steady_clock::now();
   while (o.steps > 0 ? sim.counters().step - step0 < o.steps : sim.counters().time < t_end) {
     sim.step();
-    r.particle_steps += static_cast<double>(sim.size());
+    r.particle_steps += static_cast<double>(sim.total_size());
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.steps = sim.counters().step - step0;
@@ -72,6 +83,16 @@ BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, Initial
   r.phases.forces = sim.phase_times().forces - before.forces;
   r.phases.integration = sim.phase_times().integration - before.integration;
   r.cell_reach = sim.cell_reach();
+  if (mpi.active()) {
+    const auto& now = sim.exchange_stats();
+    const double evaluations = static_cast<double>(std::max<std::int64_t>(now.evaluations - exchanged.evaluations, 1));
+    r.ranks = mpi.size();
+    r.halo_particles = static_cast<double>(
+        mpi.sum(static_cast<std::int64_t>(now.halo_particles - exchanged.halo_particles))) / evaluations;
+    r.halo_bytes =
+        static_cast<double>(mpi.sum(static_cast<std::int64_t>(now.halo_bytes - exchanged.halo_bytes))) / evaluations;
+    r.exchange_seconds = -mpi.min(-(now.seconds - exchanged.seconds));
+  }
   return r;
 }
 
@@ -84,6 +105,10 @@ double peak_rss_mb() {
 }  // namespace
 
 int bench_job(const BenchOptions& o) {
+  // Under mpirun every rank runs the benchmark in step with the others;
+  // rank 0 prints it.
+  if (mpi_world().rank() != 0 && !std::freopen("/dev/null", "w", stdout))
+    std::cerr << "damsph bench: rank " << mpi_world().rank() << " cannot silence its output\n";
   try {
     if (o.backend == "cuda") {
       const std::string why = cuda_unavailable_reason();
@@ -164,6 +189,13 @@ int bench_job(const BenchOptions& o) {
                    static_cast<double>(pairs.boundary_pairs) / std::max(walls, 1.0),
                    1e9 * r.phases.forces / pair_evaluations, evaluations);
       }
+      if (r.ranks > 1)
+        fmt::print("          parallel: {} ranks x {} threads; per evaluation of the forces {:.0f} halo "
+                   "particles ({:.2f} MB) sent over all ranks; exchanges (migration, balance, halos) "
+                   "{:.3f} ms/step on the slowest rank, {:.1f} % of the wall\n",
+                   r.ranks, omp_get_max_threads(), r.halo_particles, r.halo_bytes / 1e6,
+                   1e3 * r.exchange_seconds / static_cast<double>(std::max<std::int64_t>(r.steps, 1)),
+                   100 * r.exchange_seconds / std::max(r.wall, 1e-12));
       if (runs.size() > 1)
         fmt::print("          runs: wall min {:.2f} s, median {:.2f} s, max {:.2f} s\n",
                    runs.front().wall, r.wall, runs.back().wall);
@@ -175,6 +207,7 @@ int bench_job(const BenchOptions& o) {
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "damsph bench: error: " << e.what() << "\n";
+    if (mpi_world().size() > 1) mpi_world().abort(1);  // the other ranks would wait for this one
     return 1;
   }
 }

@@ -196,9 +196,10 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  if (mpi.size() > 1 && !*run_cmd) {
+  if (mpi.size() > 1 && !*run_cmd && !*bench_cmd) {
     if (mpi.rank() == 0)
-      std::cerr << "damsph: only `damsph run` runs on several processes; run the other commands without mpirun\n";
+      std::cerr << "damsph: only `damsph run` and `damsph bench` run on several processes; run the other "
+                   "commands without mpirun\n";
     return 2;
   }
   if (*build_cmd) return damsph::build_job(build);
