@@ -220,6 +220,12 @@ if(DAMSPH_BUILD_TESTS)
     add_test(NAME Mpi.Run.TurinGate3D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
              $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/cases/turin-flat-coarse.xml 0.06 0.12
              ${CMAKE_BINARY_DIR}/mpi-run-3d)
+    # `damsph bench` under mpirun prints the parallel line (ranks, halos, exchange time).
+    add_test(NAME Mpi.Bench COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+             $<TARGET_FILE:damsph> bench --dp 0.03 --steps 3 --threads 1)
+    set_tests_properties(Mpi.Bench PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+      "parallel: 2 ranks x 1 threads; per evaluation of the forces [0-9]+ halo particles" ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
     set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D PROPERTIES TIMEOUT 300 ENVIRONMENT
       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   endif()
