@@ -200,6 +200,9 @@ if(DAMSPH_BUILD_TESTS)
   # The parallel layer under mpirun with 1 to 4 ranks (--oversubscribe: the
   # CI machine has 2 cores). CI runs as root, which OpenMPI refuses unless
   # told otherwise: the variables are set for these tests only.
+  # Containers often forbid the cross-memory attach that OpenMPI's shared
+  # memory transport uses for large messages: copy through the buffer instead.
+  set(DAMSPH_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;OMPI_MCA_btl_vader_single_copy_mechanism=none")
   if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     file(GLOB DAMSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/mpi/*.cpp)
     add_executable(damsph_mpi_tests ${DAMSPH_MPI_TEST_SOURCES})
@@ -209,7 +212,7 @@ if(DAMSPH_BUILD_TESTS)
                COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
                        $<TARGET_FILE:damsph_mpi_tests>)
       set_tests_properties(Mpi.ParallelDomain.Ranks${ranks} PROPERTIES TIMEOUT 120 ENVIRONMENT
-        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+        "${DAMSPH_MPI_TEST_ENV}")
     endforeach()
     # `mpirun -np N damsph run` against one rank, bit for bit, for N = 2-4; a
     # rank killed, then resumed on 3 ranks (tests/mpi/parallel_run_test.sh):
@@ -225,9 +228,9 @@ if(DAMSPH_BUILD_TESTS)
              $<TARGET_FILE:damsph> bench --dp 0.03 --steps 3 --threads 1)
     set_tests_properties(Mpi.Bench PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
       "parallel: 2 ranks x 1 threads; per evaluation of the forces [0-9]+ halo particles" ENVIRONMENT
-      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+      "${DAMSPH_MPI_TEST_ENV}")
     set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+      "${DAMSPH_MPI_TEST_ENV}")
   endif()
   add_test(NAME Validate.QuickSuite COMMAND damsph validate --no-plot -o ${CMAKE_BINARY_DIR}/validate-quick)
   set_tests_properties(Validate.QuickSuite PROPERTIES TIMEOUT 600)
