@@ -1,13 +1,11 @@
 #include "lab/depth_map.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 
-#include <omp.h>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -74,56 +72,37 @@ std::size_t run_depth_maps(const DepthMapOptions& o, const std::function<void(co
   int next_frame = 0;
   std::size_t done = 0;
   std::mutex mutex;
-  std::exception_ptr error;
-  std::atomic<bool> failed{false};
-  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  const int cv_threads = cv::getNumThreads();
-  cv::setNumThreads(1);
-#pragma omp parallel num_threads(threads)
-  {
-    int number = 0;
-    std::string name;
-    cv::Mat frame;
-    try {
-      while (!failed && source.next(number, name, frame)) {
-        if (frame.size() != background.size())
-          throw std::runtime_error(name + ": frame of " + size_text(frame) + "; the background is " + size_text(background));
-        cv::Mat r = ratio(frame, background);
-        if (o.smooth > 1) cv::blur(r, r, cv::Size(o.smooth, o.smooth));
-        cv::Mat cells;
-        cv::remap(r, cells, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(std::nan("")));
-        DepthMapFrame d;
-        d.frame = number;
-        d.depth = Raster(g, o.nodata);
-        for (int iy = 0; iy < g.ny; ++iy)
-          for (int ix = 0; ix < g.nx; ++ix) {
-            const std::size_t c = static_cast<std::size_t>(iy) * g.nx + ix;
-            const float q = cells.at<float>(iy, ix);
-            if (!shown[c] || !std::isfinite(q)) continue;
-            DepthStatus status = DepthStatus::ok;
-            d.depth.values[c] = o.law.depth(q > 0 ? -std::log(static_cast<double>(q)) : 1e300, &status);
-            d.saturated += status == DepthStatus::saturated;
-            d.dry += status == DepthStatus::dry;
-          }
-        std::lock_guard<std::mutex> lock(mutex);
-        ready.emplace(number, std::move(d));
-        // Hand out in order: frames are numbered 0, every, 2 every, ...
-        while (!ready.empty() && ready.begin()->first == next_frame) {
-          each(ready.begin()->second);
-          ready.erase(ready.begin());
-          next_frame += std::max(1, o.every);
-          ++done;
-          if (progress) progress(done, source.count());
-        }
+  for_each_frame_in_parallel(source, o.threads, [&](int number, const std::string& name, const cv::Mat& frame) {
+    if (frame.size() != background.size())
+      throw std::runtime_error(name + ": frame of " + size_text(frame) + "; the background is " + size_text(background));
+    cv::Mat r = ratio(frame, background);
+    if (o.smooth > 1) cv::blur(r, r, cv::Size(o.smooth, o.smooth));
+    cv::Mat cells;
+    cv::remap(r, cells, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(std::nan("")));
+    DepthMapFrame d;
+    d.frame = number;
+    d.depth = Raster(g, o.nodata);
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix) {
+        const std::size_t c = static_cast<std::size_t>(iy) * g.nx + ix;
+        const float q = cells.at<float>(iy, ix);
+        if (!shown[c] || !std::isfinite(q)) continue;
+        DepthStatus status = DepthStatus::ok;
+        d.depth.values[c] = o.law.depth(q > 0 ? -std::log(static_cast<double>(q)) : 1e300, &status);
+        d.saturated += status == DepthStatus::saturated;
+        d.dry += status == DepthStatus::dry;
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
+    std::lock_guard<std::mutex> lock(mutex);
+    ready.emplace(number, std::move(d));
+    // Hand out in order: frames are numbered 0, every, 2 every, ...
+    while (!ready.empty() && ready.begin()->first == next_frame) {
+      each(ready.begin()->second);
+      ready.erase(ready.begin());
+      next_frame += std::max(1, o.every);
+      ++done;
+      if (progress) progress(done, source.count());
     }
-  }
-  cv::setNumThreads(cv_threads);
-  if (error) std::rethrow_exception(error);
+  });
   return done;
 }
 

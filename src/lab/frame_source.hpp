@@ -4,9 +4,13 @@
 // (every `every`-th) with its number in the sequence.
 #pragma once
 
+#include <atomic>
+#include <exception>
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include <omp.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -42,5 +46,34 @@ class FrameSource {
 /// receives its name. Throws when neither is given.
 cv::Mat read_background(FrameSource& source, const std::string& background, int background_frame,
                         const std::string& command, std::string& name);
+
+/// Reads `source`'s frames on `threads` OpenMP threads (0: all), each
+/// calling work(number, name, frame) on the frame it read, with OpenCV's own
+/// threads at 1 meanwhile (parallel over frames, not inside them). The first
+/// exception of any thread stops the others after their current frame and is
+/// rethrown here. `work` synchronises what it shares.
+template <class Work>
+void for_each_frame_in_parallel(FrameSource& source, int threads, Work&& work) {
+  std::mutex mutex;
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  const int cv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);
+#pragma omp parallel num_threads(threads > 0 ? threads : omp_get_max_threads())
+  {
+    int number = 0;
+    std::string name;
+    cv::Mat frame;
+    try {
+      while (!failed && source.next(number, name, frame)) work(number, name, frame);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  }
+  cv::setNumThreads(cv_threads);
+  if (error) std::rethrow_exception(error);
+}
 
 }  // namespace damsph::lab

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <mutex>
 
@@ -39,43 +38,24 @@ FrontsRun run_fronts(const FrontsOptions& o, const std::function<void(std::size_
   std::vector<FrontLines> results;
   std::mutex results_mutex;
   std::atomic<std::size_t> done{0};
-  std::exception_ptr error;
-  std::atomic<bool> failed{false};
-  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  const int cv_threads = cv::getNumThreads();
-  cv::setNumThreads(1);  // parallel over frames, not inside them
   const auto start = std::chrono::steady_clock::now();
-#pragma omp parallel num_threads(threads)
-  {
-    int number = 0;
-    std::string name;
-    cv::Mat frame;
-    try {
-      while (!failed && source.next(number, name, frame)) {
-        const cv::Mat n = normaliser.normalise(frame, name);
-        FrameFront f = extractor.extract(n);
-        f.frame = number;
-        if (!o.overlay_dir.empty()) {
-          const std::string png = (fs::path(o.overlay_dir) / cv::format("front_%05d.png", number)).string();
-          if (!cv::imwrite(png, front_overlay(n, normaliser.visible(), f, scale), {cv::IMWRITE_PNG_COMPRESSION, 1}))
-            throw std::runtime_error(png + ": cannot write the overlay");
-        }
-        {
-          std::lock_guard<std::mutex> lock(results_mutex);
-          results.push_back(static_cast<FrontLines&&>(std::move(f)));
-        }
-        const std::size_t d = ++done;
-        if (progress && omp_get_thread_num() == 0) progress(d, source.count());
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(results_mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
+  for_each_frame_in_parallel(source, o.threads, [&](int number, const std::string& name, const cv::Mat& frame) {
+    const cv::Mat n = normaliser.normalise(frame, name);
+    FrameFront f = extractor.extract(n);
+    f.frame = number;
+    if (!o.overlay_dir.empty()) {
+      const std::string png = (fs::path(o.overlay_dir) / cv::format("front_%05d.png", number)).string();
+      if (!cv::imwrite(png, front_overlay(n, normaliser.visible(), f, scale), {cv::IMWRITE_PNG_COMPRESSION, 1}))
+        throw std::runtime_error(png + ": cannot write the overlay");
     }
-  }
+    {
+      std::lock_guard<std::mutex> lock(results_mutex);
+      results.push_back(static_cast<FrontLines&&>(std::move(f)));
+    }
+    const std::size_t d = ++done;
+    if (progress && omp_get_thread_num() == 0) progress(d, source.count());
+  });
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  cv::setNumThreads(cv_threads);
-  if (error) std::rethrow_exception(error);
   if (progress) progress(done, source.count());
   std::sort(results.begin(), results.end(), [](const FrontLines& a, const FrontLines& b) { return a.frame < b.frame; });
   run.fronts = std::move(results);
