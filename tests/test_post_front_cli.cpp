@@ -41,14 +41,7 @@ SnapshotData disc(double r) {
     d.mk.push_back(1);
     d.kind.push_back(ParticleKind::Fluid);
   }
-  // A wall particle, which never counts as water.
-  d.position.push_back({0.05, 0.05, 0.005});
-  d.velocity.push_back({0, 0, 0});
-  d.density.push_back(1000);
-  d.pressure.push_back(0);
-  d.id.push_back(static_cast<std::uint32_t>(d.id.size()));
-  d.mk.push_back(0);
-  d.kind.push_back(ParticleKind::FixedBound);
+  testing::add_boundary(d, {0.05, 0.05, 0.005});  // a wall particle, which never counts as water
   return d;
 }
 
