@@ -2,19 +2,42 @@
 
 namespace damsph {
 
+namespace {
+
+// Whether boxes a and b, each grown by `margin` cells, overlap.
+template <int D>
+bool near_each_other(const CellBox<D>& a, const CellBox<D>& b, int margin) {
+  for (int x = 0; x < D; ++x)
+    if (a.hi[x] + margin <= b.lo[x] - margin || b.hi[x] + margin <= a.lo[x] - margin) return false;
+  return true;
+}
+
+}  // namespace
+
 template <int D>
 std::vector<std::vector<std::uint32_t>> halo_sends(const Decomposition<D>& d, int rank,
                                                    const Vec<D>* position, std::size_t count) {
   std::vector<std::vector<std::uint32_t>> sends(static_cast<std::size_t>(d.ranks()));
   const int reach = d.shape.reach;
+  const CellBox<D>& own = d.boxes[static_cast<std::size_t>(rank)];
+  // The ranks whose halos can reach into this box, and the box's inner part,
+  // farther than `reach` cells from its faces, which no other halo reaches.
+  std::vector<int> near, all;
+  CellBox<D> inner = own;
+  for (int a = 0; a < D; ++a) inner.lo[a] += reach, inner.hi[a] -= reach;
+  for (int s = 0; s < d.ranks(); ++s) {
+    const CellBox<D>& b = d.boxes[static_cast<std::size_t>(s)];
+    if (s == rank || b.cells() == 0) continue;
+    all.push_back(s);
+    if (own.cells() > 0 && near_each_other(own, b, reach)) near.push_back(s);
+  }
   for (std::size_t i = 0; i < count; ++i) {
     int c[D];
     for (int a = 0; a < D; ++a) c[a] = d.shape.coordinate(position[i][a], a);
-    for (int s = 0; s < d.ranks(); ++s) {
-      if (s == rank) continue;
-      const CellBox<D>& b = d.boxes[static_cast<std::size_t>(s)];
-      if (b.cells() > 0 && b.near(c, reach)) sends[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(i));
-    }
+    if (inner.contains(c)) continue;
+    // A particle outside its own box (not migrated yet) is tested against every rank.
+    for (int s : own.contains(c) ? near : all)
+      if (d.boxes[static_cast<std::size_t>(s)].near(c, reach)) sends[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(i));
   }
   return sends;
 }
@@ -23,8 +46,12 @@ template <int D>
 std::vector<std::vector<std::uint32_t>> migration_sends(const Decomposition<D>& d, int rank,
                                                         const Vec<D>* position, std::size_t count) {
   std::vector<std::vector<std::uint32_t>> moves(static_cast<std::size_t>(d.ranks()));
+  const CellBox<D>& own = d.boxes[static_cast<std::size_t>(rank)];
   for (std::size_t i = 0; i < count; ++i) {
-    const int owner = d.owner_of(position[i]);
+    int c[D];
+    for (int a = 0; a < D; ++a) c[a] = d.shape.coordinate(position[i][a], a);
+    if (own.contains(c)) continue;  // most particles stay: no search
+    const int owner = d.owner(c);
     if (owner != rank && owner >= 0) moves[static_cast<std::size_t>(owner)].push_back(static_cast<std::uint32_t>(i));
   }
   return moves;
