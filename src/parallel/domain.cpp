@@ -108,7 +108,11 @@ ParticleArrays<D> ParallelDomain<D>::gather(ParticleArrays<D>& p) const {
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return out.id[a] < out.id[b]; });
   ParticleArrays<D> sorted;
   sorted.derived_in_float = out.derived_in_float;
-  unpack_particles<D>(sorted, pack_particles<D>(out, order));
+  ParticleArrays<D>::for_each_carried_field(sorted, out, [&](auto& to, auto& from) {
+    to.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) to[k] = from[order[k]];
+  });
+  sorted.resize(order.size());
   sorted.moving = p.moving;
   sorted.walls = p.walls;
   return sorted;
