@@ -28,6 +28,7 @@
 #include "case/settings_resolver.hpp"
 #include "neighbors/pair_count.hpp"
 #include "parallel/mpi_context.hpp"
+#include "parallel/settings_packing.hpp"
 #include "solver/physics_setup.hpp"
 #include "solver/simulation.hpp"
 
@@ -62,9 +63,8 @@ BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, Initial
   const double used_before = gpu ? gpu_bytes_used() : 0;
   // The case's particles are freed field by field as the solver's are made.
   ParticleArrays<D> particles = make_particle_arrays<D>(std::move(initial), settings);
-  Simulation<D> sim(settings, std::move(particles), SolverCounters{}, o.backend);
   const MpiContext& mpi = mpi_world();
-  if (mpi.active()) sim.run_in_parallel(mpi);
+  Simulation<D> sim(settings, std::move(particles), SolverCounters{}, o.backend, ParallelRun{&mpi});
   sim.step();  // warm-up: first touch of memory, thread start, cub's temporary storage
   BenchRun r;
   const auto exchanged = sim.exchange_stats();
@@ -133,22 +133,31 @@ int bench_job(const BenchOptions& o) {
     fmt::print("{:>9} {:>10} {:>7} {:>10} {:>10} {:>12} {:>16} {:>9} {:>12}\n", "dp (m)", "particles",
                "steps", "wall (s)", "ms/step", "ns/p-step", "particle-steps/s", "RSS (MB)", "GPU B/part.");
     for (double dp : o.dp) {
-      CaseSpec spec = o.case_file.empty()
-                          ? read_case_text(benchmark_case_xml(o.scheme, o.copies_x, o.copies_y, dp),
-                                           "bench-dambreak3d.xml", dp)
-                          : read_case(o.case_file, dp);
-      InitialParticles initial = build_particles(spec);
-      SolverSettings settings = resolve_settings(spec, initial);
+      // Under mpirun rank 0 alone builds the case; the others get its
+      // settings and, in the Simulation's construction, their particles.
+      const bool root = mpi_world().rank() == 0;
+      CaseSpec spec;
+      InitialParticles initial;
+      SolverSettings settings;
+      PairCount pairs;
+      if (root) {
+        spec = o.case_file.empty() ? read_case_text(benchmark_case_xml(o.scheme, o.copies_x, o.copies_y, dp),
+                                                    "bench-dambreak3d.xml", dp)
+                                   : read_case(o.case_file, dp);
+        initial = build_particles(spec);
+        settings = resolve_settings(spec, initial);
+        // The pair loop's work at t = 0 (the window moves little water).
+        pairs = count_pairs(initial.position, initial.kind, 2 * settings.h,
+                            settings.symmetry && settings.dimension == 3);
+      }
+      settings = broadcast_settings(mpi_world(), settings);
       const std::size_t particle_count = initial.size();
-      // The pair loop's work at t = 0 (the window moves little water).
-      const PairCount pairs = count_pairs(initial.position, initial.kind, 2 * settings.h,
-                                          settings.symmetry && settings.dimension == 3);
       settings.cell_reach = o.cells == "h" ? 2 : (o.cells == "2h" ? 1 : 0);
       settings.pair_precision = o.precision == "double" ? 1 : 2;
       std::vector<BenchRun> runs;
       for (int k = 0; k < o.repeat; ++k) {
         // The first run takes the particles built above, each later one its own.
-        InitialParticles particles = k == 0 ? std::move(initial) : build_particles(spec);
+        InitialParticles particles = k == 0 || !root ? std::move(initial) : build_particles(spec);
         runs.push_back(settings.dimension == 2 ? run_once<2>(o, settings, std::move(particles))
                                                : run_once<3>(o, settings, std::move(particles)));
       }
@@ -204,6 +213,7 @@ int bench_job(const BenchOptions& o) {
     return 0;
   } catch (const CaseError& e) {
     std::cerr << e.what() << "\n";
+    if (mpi_world().size() > 1) mpi_world().abort(1);  // the other ranks wait for rank 0's settings
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "damsph bench: error: " << e.what() << "\n";

@@ -32,7 +32,9 @@
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
 #include "io/xdmf.hpp"
+#include "parallel/byte_stream.hpp"
 #include "parallel/mpi_context.hpp"
+#include "parallel/settings_packing.hpp"
 #include "solver/physics_setup.hpp"
 
 namespace damsph {
@@ -225,6 +227,68 @@ int run_silent(Simulation<D>& sim, double time_max) {
   return 0;
 }
 
+/// What rank 0 of a parallel run sends the others once it has read and
+/// checked the case (and the checkpoint) and made the run folder: all they
+/// need to start. The case is read once (docs/parallel.md).
+struct RunStart {
+  bool ok = false;  // false: rank 0 could not start the run (it said why)
+  double dp = 0, tmax = 0;  // the options as the checkpoint of a resumed run has them
+  std::string backend, precision;
+  SolverCounters counters;  // a resumed run's
+  SolverSettings settings;
+};
+
+/// Rank 0 (collective).
+void send_start(const MpiContext& mpi, const RunStart& start) {
+  static_assert(std::is_trivially_copyable_v<SolverCounters>);
+  ByteWriter out;
+  out(start.ok);
+  if (start.ok) out(start.dp), out(start.tmax), out(start.backend), out(start.precision), out(start.counters),
+      out(start.settings);
+  mpi.broadcast(out.bytes());
+}
+
+/// The other ranks (collective).
+RunStart receive_start(const MpiContext& mpi) {
+  std::vector<std::byte> bytes;
+  mpi.broadcast(bytes);
+  RunStart start;
+  ByteReader in(bytes);
+  in(start.ok);
+  if (start.ok) in(start.dp), in(start.tmax), in(start.backend), in(start.precision), in(start.counters),
+      in(start.settings);
+  return start;
+}
+
+/// A rank other than 0: starts with no particles (rank 0 hands them out in
+/// the Simulation's construction) and steps with the others.
+template <int D>
+int run_other_dimension(const RunOptions& o, const SolverSettings& settings, const SolverCounters& counters) {
+  const MpiContext& mpi = mpi_world();
+  Simulation<D> sim(settings, make_particle_arrays<D>(InitialParticles{}, settings), counters, o.backend,
+                    ParallelRun{&mpi, o.rebalance});
+  sim_load_line(sim);  // collective: rank 0's log line
+  return run_silent(sim, settings.time_max);
+}
+
+int run_other_rank(const RunOptions& options) {
+  const MpiContext& mpi = mpi_world();
+  const RunStart start = receive_start(mpi);
+  if (!start.ok) return 1;  // rank 0 said why
+  try {
+    RunOptions o = options;
+    o.dp = start.dp, o.tmax = start.tmax, o.backend = start.backend, o.precision = start.precision;
+    configure_threads(o.threads);
+    if (start.settings.dimension == 2) return run_other_dimension<2>(o, start.settings, start.counters);
+    return run_other_dimension<3>(o, start.settings, start.counters);
+  } catch (const std::exception& e) {
+    // Rank 0 and the others wait in a collective: end them all.
+    std::cerr << "damsph (rank " << mpi.rank() << "): error: " << e.what() << "\n";
+    std::cerr.flush();
+    mpi.abort(1);
+  }
+}
+
 template <int D>
 int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
                   const std::string& case_name, CaseSpec& spec,
@@ -234,32 +298,29 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   KeyValues unused;
   for (const Parameter& p : unused_parameters(spec)) unused.emplace_back(p.key, p.value);
 
+  const MpiContext& mpi = mpi_world();
+  const ParallelRun parallel{&mpi, o.rebalance};
   std::unique_ptr<Simulation<D>> sim;
   if (resume_from) {
     ParticleArrays<D> particles;
     SolverCounters counters;
     restore_checkpoint<D>(*resume_from, particles, counters);
     set_wall_normals(particles, initial.normal);  // a function of the case, by id
-    sim = std::make_unique<Simulation<D>>(settings, std::move(particles), counters, o.backend);
-    if (mpi_world().rank() == 0) {
-      truncate_csv_after_step(dir.step_log(), counters.step);
-      truncate_csv_after_step(dir.excluded(), counters.step);
-    }
+    sim = std::make_unique<Simulation<D>>(settings, std::move(particles), counters, o.backend, parallel);
+    truncate_csv_after_step(dir.step_log(), counters.step);
+    truncate_csv_after_step(dir.excluded(), counters.step);
     log.line(fmt::format("resumed from the checkpoint at t = {:.6f} s, step {}", counters.time, counters.step));
   } else {
     // The case's particles are freed field by field as the solver's are made.
     ParticleArrays<D> particles = make_particle_arrays<D>(std::move(initial), settings);
-    sim = std::make_unique<Simulation<D>>(settings, std::move(particles), SolverCounters{}, o.backend);
+    sim = std::make_unique<Simulation<D>>(settings, std::move(particles), SolverCounters{}, o.backend, parallel);
   }
-  const MpiContext& mpi = mpi_world();
   if (mpi.active()) {
-    sim->run_in_parallel(mpi, o.rebalance);
     log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the largest rank holds more than "
-                         "{:.0f} % over the mean; rank 0 writes the outputs",
+                         "{:.0f} % over the mean; rank 0 read the case and writes the outputs",
                          mpi.size(), omp_get_max_threads(), 100 * o.rebalance));
-    log.line("decomposition: " + sim_load_line(*sim));
+    log.line("decomposition: " + sim_load_line(*sim));  // collective, as in run_other_rank
   }
-  if (mpi.rank() != 0) return run_silent(*sim, settings.time_max);
   const double t0 = sim->counters().time;
   const std::int64_t step0 = sim->counters().step;
   Progress progress(t0, settings.time_max, !o.quiet);
@@ -345,18 +406,18 @@ void copy_motion_tables(const CaseSpec& spec, const RunDirectory& dir, RunLog& l
 
 int run_job(const RunOptions& options) {
   RunOptions o = options;
-  // A parallel run (mpirun): every rank reads the case; rank 0 alone makes
-  // and writes the run folder. The ranks agree that the preparation went
-  // well on every one before any of them starts the collective steps; after
-  // that, a rank that fails ends them all (MPI_Abort) rather than leave them
-  // waiting.
+  // A parallel run (mpirun): rank 0 alone reads the case (and the
+  // checkpoint), builds the particles and makes and writes the run folder;
+  // then it sends the other ranks what they need (RunStart), or that it
+  // failed. After that, a rank that fails ends them all (MPI_Abort) rather
+  // than leave them waiting.
   const MpiContext& mpi = mpi_world();
-  const bool root = mpi.rank() == 0;
+  if (mpi.active() && mpi.rank() != 0) return run_other_rank(o);
   bool agreed = false;
   const auto disagree = [&] {
     if (mpi.active() && !agreed) {
       agreed = true;
-      mpi.sum(std::int64_t{1});
+      send_start(mpi, RunStart{});  // not ok: the other ranks return
     } else if (mpi.active()) {
       std::cerr.flush();
       mpi.abort(1);
@@ -396,17 +457,16 @@ int run_job(const RunOptions& options) {
     if (o.tmax > 0) settings.time_max = o.tmax;
     settings.pair_precision = o.precision == "double" ? 1 : 2;
     if (mpi.active()) {
-      // What a parallel run does not take yet (docs/parallel.md), refused on
-      // every rank alike, before the ranks agree.
+      // What a parallel run does not take yet (docs/parallel.md), refused
+      // before the other ranks are started.
       std::string what, instead;
       if (settings.boundary == 2) what = "mDBC walls (Boundary 2)", instead = "or with Boundary 1";
       else if (settings.shifting != 0) what = "particle shifting (Shifting)", instead = "or with Shifting 0";
       else if (settings.bed_manning > 0) what = "bed friction (BedFrictionManning)", instead = "or without it";
       else if (o.backend != "cpu") what = "the " + o.backend + " backend", instead = "or with --backend cpu";
       if (!what.empty()) {
-        if (root)
-          std::cerr << "damsph: error: " << case_file << ": parallel runs (mpirun) do not take " << what
-                    << " yet; run it without mpirun, " << instead << " (docs/parallel.md)\n";
+        std::cerr << "damsph: error: " << case_file << ": parallel runs (mpirun) do not take " << what
+                  << " yet; run it without mpirun, " << instead << " (docs/parallel.md)\n";
         disagree();
         return 1;
       }
@@ -421,10 +481,9 @@ int run_job(const RunOptions& options) {
     } else {
       check_output_space(spec, settings, initial.size(), o.output_dir, o.overwrite, 0, 0.0);
     }
-    if (!o.resume && root) dir = std::make_unique<RunDirectory>(RunDirectory::create(o.output_dir, o.overwrite));
-    if (!dir) dir = std::make_unique<RunDirectory>(RunDirectory::at(o.output_dir));  // ranks > 0 write nothing
+    if (!o.resume) dir = std::make_unique<RunDirectory>(RunDirectory::create(o.output_dir, o.overwrite));
 
-    RunLog log(root ? dir->log() : "/dev/null", o.quiet || !root ? nullptr : &std::cout);
+    RunLog log(dir->log(), o.quiet ? nullptr : &std::cout);
     log.line(fmt::format("damsph {} ({}) run of {}{}", DAMSPH_VERSION, DAMSPH_GIT_HASH, case_file,
                          o.resume ? " (resume)" : ""));
     log.line(configure_threads(o.threads));
@@ -434,12 +493,12 @@ int run_job(const RunOptions& options) {
       log.line(text);
       if (o.quiet) std::cerr << text << "\n";
     }
-    if (!o.resume && root) {
+    if (!o.resume) {
       write_file_atomically(dir->case_copy(), spec.xml_text);
       copy_motion_tables(spec, *dir, log);
     }
     // The settings in force: on resume TimeMax may have changed.
-    if (root) write_file_atomically(dir->resolved(), settings_text(settings, spec));
+    write_file_atomically(dir->resolved(), settings_text(settings, spec));
     log.line(fmt::format("{}D case, dp = {} m, h = {:.6g} m, c0 = {:.4g} m/s, {} particles, TimeMax {} s, "
                          "TimeOut {} s",
                          settings.dimension, settings.dp, settings.h, settings.speed_of_sound,
@@ -459,17 +518,19 @@ int run_job(const RunOptions& options) {
     meta["case_file"] = case_name;
     const CheckpointData* resume_from = o.resume ? &checkpoint : nullptr;
     if (mpi.active()) {
+      RunStart start;
+      start.ok = true;
+      start.dp = o.dp, start.tmax = o.tmax, start.backend = o.backend, start.precision = o.precision;
+      if (resume_from) restore_counters(*resume_from, start.counters);
+      start.settings = settings;
       agreed = true;
-      if (mpi.sum(std::int64_t{0}) > 0) {
-        if (root) std::cerr << "damsph: error: another rank of the parallel run could not start (its message is above)\n";
-        return 1;
-      }
+      send_start(mpi, start);
     }
     if (settings.dimension == 2)
       return run_dimension<2>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta);
     return run_dimension<3>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta);
   } catch (const CaseError& e) {
-    if (root) std::cerr << e.what() << "\n";
+    std::cerr << e.what() << "\n";
     disagree();
     return 1;
   } catch (const IoError& e) {

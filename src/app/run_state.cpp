@@ -179,9 +179,7 @@ CheckpointData make_checkpoint(Simulation<D>& sim, const std::map<std::string, s
   return d;
 }
 
-template <int D>
-void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCounters& c) {
-  if (value(d.integers, "dimension") != D) throw std::runtime_error("checkpoint: wrong dimension");
+void restore_counters(const CheckpointData& d, SolverCounters& c) {
   c.step = value(d.integers, "step");
   c.next_output = value(d.integers, "next_output");
   c.snapshots = value(d.integers, "snapshots");
@@ -189,6 +187,12 @@ void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCou
   c.dt_clamped = value(d.integers, "dt_clamped");
   c.time = value(d.reals, "time");
   c.last_dt = value(d.reals, "last_dt");
+}
+
+template <int D>
+void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCounters& c) {
+  if (value(d.integers, "dimension") != D) throw std::runtime_error("checkpoint: wrong dimension");
+  restore_counters(d, c);
   const std::size_t n = array(d, "position").rows;
   p.resize_state(n);
   unflatten<D>(array(d, "position"), p.position);

@@ -31,6 +31,9 @@ double snapshot_bytes_per_particle();
 template <int D>
 double checkpoint_bytes_per_particle();
 
+/// The counters alone (what the other ranks of a resumed parallel run need).
+void restore_counters(const CheckpointData& data, SolverCounters& counters);
+
 template <int D>
 void restore_checkpoint(const CheckpointData& data, ParticleArrays<D>& particles,
                         SolverCounters& counters);

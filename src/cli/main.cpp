@@ -192,8 +192,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; every usage error exits 2.
-    return app.exit(e) == 0 ? 0 : 2;
+    // --help and --version exit 0; every usage error exits 2. Under mpirun
+    // a rank cannot know whether the others fail too (their command lines
+    // may differ); one that returned would wait in MPI_Finalize for the
+    // others, which wait for it: it ends them all instead.
+    const int code = app.exit(e) == 0 ? 0 : 2;
+    if (code != 0 && mpi.size() > 1) mpi.abort(code);
+    return code;
   }
 
   if (mpi.size() > 1 && !*run_cmd && !*bench_cmd) {

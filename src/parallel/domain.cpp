@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "parallel/byte_stream.hpp"
 #include "parallel/halo.hpp"
 #include "parallel/particle_packing.hpp"
 
@@ -45,6 +46,19 @@ ExchangeReport ParallelDomain<D>::send_and_keep(ParticleArrays<D>& p,
 
 template <int D>
 void ParallelDomain<D>::distribute(ParticleArrays<D>& p) {
+  // The tables kept by id, which every rank holds whole: the moving
+  // particles' reference positions and the walls' normals (mDBC).
+  ByteWriter out;
+  if (mpi_.rank() == 0) {
+    out(p.moving.id), out(p.moving.position);
+    out(p.walls.reference_normal_by_id), out(p.walls.normal_by_id);
+  }
+  mpi_.broadcast(out.bytes());
+  if (mpi_.rank() != 0) {
+    ByteReader in(out.bytes());
+    in(p.moving.id), in(p.moving.position);
+    in(p.walls.reference_normal_by_id), in(p.walls.normal_by_id);
+  }
   decompose(p);
   send_and_keep(p, migration_sends<D>(decomposition_, mpi_.rank(), p.position.data(), p.size()));
 }

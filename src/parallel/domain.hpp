@@ -30,8 +30,9 @@ class ParallelDomain {
   ParallelDomain(const MpiContext& mpi, const CellGridShape<D>& shape, double rebalance_threshold = 0.10);
 
   /// The case is read on rank 0: p holds every particle there and none
-  /// elsewhere. Decomposes by the global counts and hands each particle to
-  /// its owner.
+  /// elsewhere. Sends every rank rank 0's tables kept by id (the moving
+  /// references, the wall normals), decomposes by the global counts and
+  /// hands each particle to its owner.
   void distribute(ParticleArrays<D>& p);
   /// Hands the particles that have left this rank's box to their owners
   /// and appends those that arrive (p holds own particles only).

@@ -1,5 +1,6 @@
 #include "parallel/mpi_context.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -167,6 +168,23 @@ std::vector<std::vector<std::byte>> MpiContext::gather(const std::vector<std::by
   }
 #endif
   return {mine};
+}
+
+void MpiContext::broadcast(std::vector<std::byte>& bytes) const {
+#ifdef DAMSPH_HAVE_MPI
+  if (active_) {
+    std::uint64_t size = bytes.size();
+    check(MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast (size)");
+    bytes.resize(static_cast<std::size_t>(size));
+    constexpr std::size_t piece = std::size_t{1} << 30;
+    for (std::size_t at = 0; at < bytes.size(); at += piece) {
+      const std::size_t n = std::min(piece, bytes.size() - at);
+      check(MPI_Bcast(bytes.data() + at, static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    }
+  }
+#else
+  (void)bytes;
+#endif
 }
 
 namespace {

@@ -43,6 +43,9 @@ class MpiContext {
   std::vector<std::vector<std::byte>> exchange(const std::vector<std::vector<std::byte>>& send) const;
   /// Rank 0 gets every rank's bytes, by rank; the others get nothing.
   std::vector<std::vector<std::byte>> gather(const std::vector<std::byte>& mine) const;
+  /// Every rank gets rank 0's bytes (its `bytes` are replaced); sent in
+  /// pieces of at most 1 GiB, so any size goes.
+  void broadcast(std::vector<std::byte>& bytes) const;
   void barrier() const;
   /// Ends every rank of the run (MPI_Abort): a rank that fails must not
   /// leave the others waiting in a collective.

@@ -49,16 +49,19 @@ Simulation<D>::Simulation(const SolverSettings& settings, const InitialParticles
 
 template <int D>
 Simulation<D>::Simulation(const SolverSettings& settings, ParticleArrays<D> particles,
-                          const SolverCounters& counters, const std::string& backend)
+                          const SolverCounters& counters, const std::string& backend,
+                          const ParallelRun& parallel)
     : settings_(settings),
       physics_(make_physics_params<D>(settings)),
       counters_(counters),
       backend_(make_backend<D>(backend, std::move(particles))) {
-  setup();
+  if (parallel.active()) check_parallel_support();  // every rank alike, before any message
+  setup(parallel.active() ? parallel.mpi : nullptr);
+  if (parallel.active()) start_parallel(*parallel.mpi, parallel.rebalance_threshold);
 }
 
 template <int D>
-void Simulation<D>::setup() {
+void Simulation<D>::setup(const MpiContext* mpi) {
   domain_.lo = from_point3<D>(settings_.domain_min);
   domain_.hi = from_point3<D>(settings_.domain_max);
   // With a symmetry plane the domain starts at the plane, y = 0 (particles
@@ -69,12 +72,20 @@ void Simulation<D>::setup() {
   for (const MotionSpec& m : settings_.motions) max_mk = std::max<int>(max_mk, m.mk);
   const ParticleArrays<D>& p = backend_->host_particles();
   for (std::uint16_t mk : p.mk) max_mk = std::max<int>(max_mk, mk);
+  std::int64_t fluid = 0;
+  for (ParticleKind k : p.kind) fluid += k == ParticleKind::Fluid;
+  // The whole run's counts: in a parallel run rank 0 holds every particle
+  // now and the others none, and every rank must choose the same grid.
+  std::int64_t particle_count = static_cast<std::int64_t>(p.size());
+  if (mpi) {
+    const std::vector<std::int64_t> sums = mpi->sum(std::vector<std::int64_t>{particle_count, fluid});
+    particle_count = sums[0], fluid = sums[1];
+    max_mk = static_cast<int>(-mpi->min(-static_cast<double>(max_mk)));
+  }
   slot_of_mk_.assign(static_cast<std::size_t>(max_mk) + 1, -1);
   for (std::size_t k = 0; k < settings_.motions.size(); ++k)
     slot_of_mk_[settings_.motions[k].mk] = static_cast<int>(k);
   bodies_.resize(settings_.motions.size());
-  std::int64_t fluid = 0;
-  for (ParticleKind k : p.kind) fluid += k == ParticleKind::Fluid;
   initial_fluid_ = fluid + counters_.excluded_fluid;
   // Cells of h (5^D cells searched: in 3D 42 % fewer candidate distances
   // than the 3^D cells of 2h) unless they would number more than 8 per
@@ -82,7 +93,7 @@ void Simulation<D>::setup() {
   // 32 B per particle), as on a wide plain under a thin layer of water; then
   // cells of 2h. The choice depends on the case only (the particle count
   // counts the excluded ones), so a resumed run makes the same one.
-  const double case_particles = static_cast<double>(p.size() + counters_.excluded_fluid);
+  const double case_particles = static_cast<double>(particle_count + counters_.excluded_fluid);
   // SolverSettings::cell_reach forces one or the other (benchmarks).
   grid_shape_ = make_grid_shape<D>(domain_.lo, domain_.hi, 2 * physics_.h,
                                    settings_.cell_reach > 0 ? settings_.cell_reach : 2);
@@ -91,13 +102,13 @@ void Simulation<D>::setup() {
   // The cell grid spans the domain: a domain far larger than the particles
   // would take more memory for empty cells than for particles.
   const double cells = static_cast<double>(grid_shape_.cell_count());
-  if (cells > 2e9 || cells > 64.0 * static_cast<double>(p.size()) + 1e8)
+  if (cells > 2e9 || cells > 64.0 * static_cast<double>(particle_count) + 1e8)
     throw SimulationFailure(fmt::format(
         "the simulation domain ({:.4g}, {:.4g}, {:.4g}) - ({:.4g}, {:.4g}, {:.4g}) m holds {:.3g} "
         "cells of 2h = {:.4g} m for {} particles; shrink <simulationdomain> to the region the "
         "water can reach", settings_.domain_min[0], settings_.domain_min[1], settings_.domain_min[2],
         settings_.domain_max[0], settings_.domain_max[1], settings_.domain_max[2], cells,
-        2 * physics_.h, p.size()));
+        2 * physics_.h, particle_count));
   place_boundaries(counters_.time);
   // In-run gauges: row k of a gauge is due at the first step with t >= start
   // + k dt. A resumed run finds k from its time alone (the rows written up to
@@ -365,7 +376,7 @@ const ParticleArrays<D>& Simulation<D>::particles() {
 }
 
 template <int D>
-void Simulation<D>::run_in_parallel(const MpiContext& mpi, double rebalance_threshold) {
+void Simulation<D>::check_parallel_support() const {
   if (physics_.walls.model == BoundaryModel::Mdbc)
     throw std::invalid_argument("parallel runs (mpirun) do not take mDBC walls (Boundary 2) yet: run it in one "
                                 "process, or with Boundary 1 (docs/parallel.md)");
@@ -378,11 +389,18 @@ void Simulation<D>::run_in_parallel(const MpiContext& mpi, double rebalance_thre
   if (std::string(backend_->name()) != "cpu")
     throw std::invalid_argument(std::string("parallel runs (mpirun) run the cpu backend only (not ") +
                                 backend_->name() + ") yet (docs/parallel.md)");
-  parallel_ = std::make_unique<ParallelDomain<D>>(mpi, grid_shape_, rebalance_threshold);
+}
+
+template <int D>
+void Simulation<D>::start_parallel(const MpiContext& mpi, double rebalance_threshold) {
   backend_->sync_to_host();
   ParticleArrays<D>& p = backend_->host_particles();
-  total_size_ = p.size();
-  if (mpi.rank() != 0) p.resize(0);  // rank 0 hands them out
+  // The case is read once, on rank 0 (app/run_job.cpp): a rank that built
+  // its own copy would add its particles twice.
+  if (mpi.rank() != 0 && p.size() != 0)
+    throw std::logic_error("a parallel run's particles are rank 0's: the other ranks start with none");
+  parallel_ = std::make_unique<ParallelDomain<D>>(mpi, grid_shape_, rebalance_threshold);
+  total_size_ = static_cast<std::size_t>(mpi.sum(static_cast<std::int64_t>(p.size())));
   parallel_->distribute(p);
   backend_->sync_to_device();
   gathered_valid_ = false;

@@ -71,6 +71,13 @@ class SimulationFailure : public std::runtime_error {
 template <int D>
 class Simulation;
 
+/// Whether a Simulation is one rank of a parallel run, and how it balances.
+struct ParallelRun {
+  const MpiContext* mpi = nullptr;  // null, or a world without MPI: one process
+  double rebalance_threshold = 0.10;  // --rebalance: the largest rank's excess over the mean
+  bool active() const { return mpi && mpi->active(); }
+};
+
 /// Receives the events of a run (implemented above the solver: files, logs,
 /// progress). should_stop() lets a signal handler interrupt cleanly.
 template <int D>
@@ -99,9 +106,20 @@ class Simulation {
   /// A new run from the case's particles, on the named backend ("cpu").
   Simulation(const SolverSettings& settings, const InitialParticles& initial,
              const std::string& backend = "cpu");
-  /// A resumed run: particle arrays and counters exactly as saved.
+  /// A resumed run: particle arrays and counters exactly as saved. With
+  /// `parallel`, one rank of a parallel run (docs/parallel.md): rank 0 passes
+  /// the whole case's (or checkpoint's) particles, the others none, every
+  /// rank the same settings and counters; the construction is collective and
+  /// leaves each rank its share (rank 0 hands each particle to its owner and
+  /// sends every rank the tables kept by id). From then on step() and run()
+  /// are collective, particles() is the whole run's on rank 0 (in id order)
+  /// and empty elsewhere, and only rank 0 calls the observer's on_output,
+  /// on_step, on_exclusions, on_gauges and on_log. Throws
+  /// std::invalid_argument, on every rank alike and before any message, for
+  /// what parallel runs do not take yet.
   Simulation(const SolverSettings& settings, ParticleArrays<D> particles,
-             const SolverCounters& counters, const std::string& backend = "cpu");
+             const SolverCounters& counters, const std::string& backend = "cpu",
+             const ParallelRun& parallel = {});
 
   /// One time step. Throws SimulationFailure on a blow-up or when more than
   /// PartsOutMax of the fluid has been excluded (the step is complete then,
@@ -126,15 +144,6 @@ class Simulation {
   /// Neighbour cells: 1 for cells of 2h (3^D searched), 2 for cells of h (5^D).
   int cell_reach() const { return grid_shape_.reach; }
 
-  /// Runs this simulation as one rank of a parallel run (docs/parallel.md).
-  /// Every rank constructs it with the whole case; this keeps the rank's
-  /// share (rank 0 hands each particle to its owner). From then on step()
-  /// and run() are collective, particles() is the whole run's on rank 0 (in
-  /// id order) and empty elsewhere, and only rank 0 calls the observer's
-  /// on_output, on_step, on_exclusions, on_gauges and on_log. Throws
-  /// std::invalid_argument for what parallel runs do not take yet (mDBC
-  /// walls, shifting, bed friction, another backend than cpu).
-  void run_in_parallel(const MpiContext& mpi, double rebalance_threshold = 0.10);
   bool parallel() const { return parallel_ != nullptr; }
   /// The run's particle count (every rank's, summed, in a parallel run: as
   /// of the last step).
@@ -148,7 +157,9 @@ class Simulation {
   const ExchangeStats& exchange_stats() const { return exchange_; }
 
  private:
-  void setup();
+  void setup(const MpiContext* mpi);
+  void check_parallel_support() const;
+  void start_parallel(const MpiContext& mpi, double rebalance_threshold);
   void place_boundaries(double t);
   const CellGridShape<D>& grid_shape() const { return grid_shape_; }
   double time_step(const RateSummary& rates);

@@ -2,7 +2,8 @@
 # `mpirun -np N damsph run` against one rank (ctest Mpi.Run.*): the same
 # snapshots, steps, gauges and exclusions to the bit for N = 2, 3, 4; a rank
 # killed mid-run ends the whole run without a hang, and the run resumes from
-# its checkpoint with another N to the same final state.
+# its checkpoint with another N to the same final state; only rank 0 reads
+# the case.
 #
 # Usage: parallel_run_test.sh DAMSPH MPIEXEC CASE DP TMAX WORKDIR
 set -euo pipefail
@@ -54,6 +55,15 @@ for n in 2 3 4; do
   compare "$work/ranks1" "$work/ranks$n" "$n ranks against 1"
   grep -q "parallel run: $n ranks" "$work/ranks$n/run.log" || { echo "FAIL: no parallel line in run.log"; exit 1; }
 done
+
+# The case is read once, on rank 0: ranks 1 and 2 are given a file that is
+# no case at all (an MPMD launch) and the run is still 1 rank's.
+out="$work/read-once"
+echo "not a case" > "$work/not-a-case.xml"
+timeout 120 "$mpiexec" --oversubscribe -np 1 "$damsph" run "$case" -o "$out" --dp "$dp" --tmax "$tmax" -q : \
+  -np 2 "$damsph" run "$work/not-a-case.xml" -o "$out" --dp "$dp" --tmax "$tmax" -q > "$out.log" 2>&1 ||
+  { echo "FAIL: the other ranks needed the case file"; cat "$out.log"; exit 1; }
+compare "$work/ranks1" "$out" "3 ranks, the case read by rank 0 alone"
 
 # A rank killed after the first snapshot: the run ends (no hang), the
 # checkpoint stays, and the run resumes on 3 ranks to 1 rank's final state.

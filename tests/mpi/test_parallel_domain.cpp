@@ -86,6 +86,34 @@ TEST(MpiParallelDomain, DistributesTheCaseFromRankZeroOnce) {
   EXPECT_LT(domain.load().imbalance, 0.15) << domain.load().describe();
 }
 
+TEST(MpiParallelDomain, SendsRankZerosTablesKeptByIdToEveryRank) {
+  // Every rank holds the moving references and the wall normals whole
+  // (they are by id); only rank 0 has read the case.
+  const ParticleArrays<3> all = global_particles(3000);
+  ParticleArrays<3> p = case_on_rank0(all);
+  std::vector<std::pair<std::uint32_t, Point3>> moving;
+  std::vector<Vec<3>> normals;
+  for (std::uint32_t id = 0; id < 3000; id += 7) moving.emplace_back(id, Point3{0.5 * id, -1.0 * id, 3.0});
+  for (std::uint32_t id = 0; id < 900; ++id) normals.push_back(Vec<3>{{0.001 * id, 0, -0.002}});
+  if (world->rank() == 0) {
+    p.moving = MovingReferences::from(moving);
+    p.walls.reference_normal_by_id = normals;
+    p.walls.normal_by_id = normals;
+    p.walls.normal_by_id[5] = Vec<3>{{1, 2, 3}};  // a moving wall's, turned
+  }
+  ParallelDomain<3> domain(*world, grid(2));
+  domain.distribute(p);
+  const MovingReferences expected = MovingReferences::from(moving);
+  EXPECT_EQ(p.moving.id, expected.id);
+  ASSERT_EQ(p.moving.position.size(), expected.position.size());
+  EXPECT_EQ(std::memcmp(p.moving.position.data(), expected.position.data(), expected.position.size() * sizeof(Point3)), 0);
+  ASSERT_EQ(p.walls.reference_normal_by_id.size(), normals.size());
+  ASSERT_EQ(p.walls.normal_by_id.size(), normals.size());
+  EXPECT_EQ(std::memcmp(p.walls.reference_normal_by_id.data(), normals.data(), normals.size() * sizeof(Vec<3>)), 0);
+  EXPECT_EQ(p.walls.normal_by_id[5][1], 2.0);
+  EXPECT_EQ(p.walls.normal_by_id[6][0], normals[6][0]);
+}
+
 TEST(MpiParallelDomain, HalosAreTheOtherRanksParticlesNextToTheBox) {
   for (int reach : {1, 2}) {
     const ParticleArrays<3> all = global_particles(12000);
