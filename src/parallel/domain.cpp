@@ -45,7 +45,7 @@ ExchangeReport ParallelDomain<D>::send_and_keep(ParticleArrays<D>& p,
 }
 
 template <int D>
-void ParallelDomain<D>::distribute(ParticleArrays<D>& p) {
+void ParallelDomain<D>::distribute(ParticleArrays<D>& p, std::size_t round_particles) {
   // The tables kept by id, which every rank holds whole: the moving
   // particles' reference positions and the walls' normals (mDBC).
   ByteWriter out;
@@ -60,7 +60,31 @@ void ParallelDomain<D>::distribute(ParticleArrays<D>& p) {
     in(p.walls.reference_normal_by_id), in(p.walls.normal_by_id);
   }
   decompose(p);
-  send_and_keep(p, migration_sends<D>(decomposition_, mpi_.rank(), p.position.data(), p.size()));
+  // In rounds of at most round_particles of rank 0's particles, so that no
+  // message passes MPI's int count of bytes (2 GiB), whatever the case's
+  // size: rank 0 sends the round's particles to their owners and keeps its
+  // own; it drops the sent ones at the end.
+  const std::size_t kDistributionRound = std::max<std::size_t>(round_particles, 1);
+  const std::size_t held = p.size();  // all on rank 0, none elsewhere
+  const std::int64_t rounds =
+      mpi_.sum(static_cast<std::int64_t>((held + kDistributionRound - 1) / kDistributionRound));
+  std::vector<std::uint32_t> sent;
+  for (std::int64_t round = 0; round < rounds; ++round) {
+    const std::size_t first = std::min(held, static_cast<std::size_t>(round) * kDistributionRound);
+    const std::size_t count = std::min(held - first, kDistributionRound);
+    std::vector<std::vector<std::uint32_t>> moves =
+        migration_sends<D>(decomposition_, mpi_.rank(), p.position.data() + first, count);
+    std::vector<std::vector<std::byte>> send(moves.size());
+    for (std::size_t r = 0; r < moves.size(); ++r) {
+      for (std::uint32_t& i : moves[r]) i += static_cast<std::uint32_t>(first);
+      send[r] = pack_particles<D>(p, moves[r]);
+      sent.insert(sent.end(), moves[r].begin(), moves[r].end());
+    }
+    for (const auto& bytes : mpi_.exchange(send)) unpack_particles<D>(p, bytes);
+  }
+  std::sort(sent.begin(), sent.end());
+  p.remove(sent);  // the received particles come after the held ones, so the indices still hold
+  own_ = p.size();
 }
 
 template <int D>

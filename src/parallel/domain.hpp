@@ -32,8 +32,9 @@ class ParallelDomain {
   /// The case is read on rank 0: p holds every particle there and none
   /// elsewhere. Sends every rank rank 0's tables kept by id (the moving
   /// references, the wall normals), decomposes by the global counts and
-  /// hands each particle to its owner.
-  void distribute(ParticleArrays<D>& p);
+  /// hands each particle to its owner, in rounds of at most
+  /// `round_particles` (4 Mi: 400 MB of messages in 3D).
+  void distribute(ParticleArrays<D>& p, std::size_t round_particles = std::size_t{1} << 22);
   /// Hands the particles that have left this rank's box to their owners
   /// and appends those that arrive (p holds own particles only).
   ExchangeReport migrate(ParticleArrays<D>& p);

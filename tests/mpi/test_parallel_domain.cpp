@@ -69,21 +69,24 @@ bool same_state(const ParticleArrays<3>& a, std::size_t i, const ParticleArrays<
 }
 
 TEST(MpiParallelDomain, DistributesTheCaseFromRankZeroOnce) {
-  const ParticleArrays<3> all = global_particles(20000);
-  ParticleArrays<3> p = case_on_rank0(all);
-  ParallelDomain<3> domain(*world, grid(2));
-  domain.distribute(p);
-  EXPECT_EQ(domain.own(), p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    EXPECT_EQ(domain.decomposition().owner_of(p.position[i]), world->rank());
-    EXPECT_TRUE(same_state(p, i, all, p.id[i]));
+  for (std::size_t round : {std::size_t{1} << 22, std::size_t{3000}}) {  // one round; seven
+    SCOPED_TRACE(round);
+    const ParticleArrays<3> all = global_particles(20000);
+    ParticleArrays<3> p = case_on_rank0(all);
+    ParallelDomain<3> domain(*world, grid(2));
+    domain.distribute(p, round);
+    EXPECT_EQ(domain.own(), p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_EQ(domain.decomposition().owner_of(p.position[i]), world->rank());
+      EXPECT_TRUE(same_state(p, i, all, p.id[i]));
+    }
+    EXPECT_EQ(world->sum(static_cast<std::int64_t>(p.size())), 20000);
+    std::int64_t id_sum = 0;
+    for (std::uint32_t id : p.id) id_sum += id;
+    EXPECT_EQ(world->sum(id_sum), std::int64_t{20000} * 19999 / 2);  // each id once
+    // Balanced as the decomposition's own test bounds it (about 10 % here).
+    EXPECT_LT(domain.load().imbalance, 0.15) << domain.load().describe();
   }
-  EXPECT_EQ(world->sum(static_cast<std::int64_t>(p.size())), 20000);
-  std::int64_t id_sum = 0;
-  for (std::uint32_t id : p.id) id_sum += id;
-  EXPECT_EQ(world->sum(id_sum), std::int64_t{20000} * 19999 / 2);  // each id once
-  // Balanced as the decomposition's own test bounds it (about 10 % here).
-  EXPECT_LT(domain.load().imbalance, 0.15) << domain.load().describe();
 }
 
 TEST(MpiParallelDomain, SendsRankZerosTablesKeptByIdToEveryRank) {
