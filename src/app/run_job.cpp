@@ -362,6 +362,13 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
                        "DtMin in {} steps",
                        sim->total_size(), c.step, c.step - step0, c.time, wall, rate, c.excluded_fluid,
                        c.dt_clamped));
+  if (sim->parallel()) {
+    const auto& x = sim->exchange_stats();  // rank 0's
+    log.line(fmt::format("parallel run, rank 0: exchanges (migration, balance, halos) {:.2f} s, {:.1f} % of "
+                         "the wall; {} gathers of the whole run for outputs and gauges {:.2f} s, {:.1f} %",
+                         x.seconds, 100 * x.seconds / std::max(wall, 1e-9), x.gathers, x.gather_seconds,
+                         100 * x.gather_seconds / std::max(wall, 1e-9)));
+  }
   log.line(fmt::format("outputs in {}: {} snapshots (snapshots/*.h5), ParaView: open {} "
                        "(Xdmf3 reader, 'Point Gaussian' representation); steps.csv, excluded.csv, run.log",
                        dir.path(), observer.entries.size(), dir.series()));

@@ -148,22 +148,32 @@ std::vector<std::vector<std::byte>> MpiContext::exchange(const std::vector<std::
 std::vector<std::vector<std::byte>> MpiContext::gather(const std::vector<std::byte>& mine) const {
 #ifdef DAMSPH_HAVE_MPI
   if (active_) {
-    const int count = as_count(mine.size(), "gather");
-    std::vector<int> counts(static_cast<std::size_t>(size_)), at(static_cast<std::size_t>(size_));
-    check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather (sizes)");
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < counts.size(); ++r) {
-      at[r] = as_count(total, "gather");
-      total += static_cast<std::size_t>(counts[r]);
-    }
-    std::vector<std::byte> all(rank_ == 0 ? total : 0);
-    check(MPI_Gatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0,
-                      MPI_COMM_WORLD),
-          "MPI_Gatherv");
+    // Rank by rank, in pieces of at most 1 GiB: the whole run's particles
+    // on rank 0 pass MPI's int count (2 GiB) from about 22 M particles,
+    // which one MPI_Gatherv could not take.
+    constexpr std::size_t piece = std::size_t{1} << 30;
+    const std::uint64_t size = mine.size();
+    std::vector<std::uint64_t> sizes(static_cast<std::size_t>(size_));
+    check(MPI_Gather(&size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD),
+          "MPI_Gather (sizes)");
     std::vector<std::vector<std::byte>> out;
-    if (rank_ == 0)
-      for (std::size_t r = 0; r < counts.size(); ++r)
-        out.emplace_back(all.begin() + at[r], all.begin() + at[r] + counts[r]);
+    if (rank_ == 0) {
+      out.resize(static_cast<std::size_t>(size_));
+      out[0] = mine;
+      for (int r = 1; r < size_; ++r) {
+        std::vector<std::byte>& bytes = out[static_cast<std::size_t>(r)];
+        bytes.resize(static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]));
+        for (std::size_t at = 0; at < bytes.size(); at += piece)
+          check(MPI_Recv(bytes.data() + at, static_cast<int>(std::min(piece, bytes.size() - at)), MPI_BYTE, r, 0,
+                         MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+                "MPI_Recv (gather)");
+      }
+    } else {
+      for (std::size_t at = 0; at < mine.size(); at += piece)
+        check(MPI_Send(mine.data() + at, static_cast<int>(std::min(piece, mine.size() - at)), MPI_BYTE, 0, 0,
+                       MPI_COMM_WORLD),
+              "MPI_Send (gather)");
+    }
     return out;
   }
 #endif

@@ -369,8 +369,11 @@ const ParticleArrays<D>& Simulation<D>::particles() {
   backend_->sync_to_host();
   if (!parallel_) return backend_->host_particles();
   if (!gathered_valid_) {  // collective
+    const auto t0 = std::chrono::steady_clock::now();
     gathered_ = parallel_->gather(backend_->host_particles());
     gathered_valid_ = true;
+    exchange_.gather_seconds += seconds_since(t0);
+    exchange_.gathers += 1;
   }
   return gathered_;
 }

@@ -149,10 +149,13 @@ class Simulation {
   /// of the last step).
   std::size_t total_size() const { return parallel_ ? total_size_ : size(); }
   /// Halo particles and bytes this rank sent per evaluation of the rates,
-  /// averaged since the start; the seconds spent exchanging.
+  /// summed since the start, and the seconds spent exchanging; the gathers
+  /// of the whole run to rank 0 (outputs, gauges) and their seconds.
   struct ExchangeStats {
     double halo_particles = 0, halo_bytes = 0, seconds = 0;
     std::int64_t evaluations = 0;
+    double gather_seconds = 0;
+    std::int64_t gathers = 0;
   };
   const ExchangeStats& exchange_stats() const { return exchange_; }
 
