@@ -114,31 +114,56 @@ std::vector<std::vector<std::byte>> MpiContext::exchange(const std::vector<std::
     throw std::invalid_argument(fmt::format("exchange: {} send buffers for {} ranks", send.size(), size_));
 #ifdef DAMSPH_HAVE_MPI
   if (active_) {
+    // A sparse exchange (Hoefler, Siebert & Lumsdaine 2010, "NBX"): a
+    // synchronous send to each rank that gets something, receives of
+    // whatever arrives, and a non-blocking barrier entered once this rank's
+    // sends have all been received; when the barrier completes, every
+    // message of the exchange has been. Messages go only between the ranks
+    // that have something for each other (the boxes next to one another)
+    // instead of an all-to-all of sizes that every rank pays for every
+    // other. A rank can run at most one exchange ahead of another, so two
+    // alternating tags keep consecutive exchanges apart.
+    const int tag = 100 + static_cast<int>(exchange_sequence_++ % 2);
     const std::size_t n = send.size();
-    std::vector<int> send_count(n), recv_count(n), send_at(n), recv_at(n);
-    std::size_t total = 0;
-    for (std::size_t r = 0; r < n; ++r) {
-      send_count[r] = as_count(send[r].size(), "exchange");
-      send_at[r] = as_count(total, "exchange");
-      total += send[r].size();
-    }
-    std::vector<std::byte> out_buffer;
-    out_buffer.reserve(total);
-    for (const auto& b : send) out_buffer.insert(out_buffer.end(), b.begin(), b.end());
-    check(MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, MPI_COMM_WORLD),
-          "MPI_Alltoall (exchange sizes)");
-    std::size_t in_total = 0;
-    for (std::size_t r = 0; r < n; ++r) {
-      recv_at[r] = as_count(in_total, "exchange");
-      in_total += static_cast<std::size_t>(recv_count[r]);
-    }
-    std::vector<std::byte> in_buffer(in_total);
-    check(MPI_Alltoallv(out_buffer.data(), send_count.data(), send_at.data(), MPI_BYTE, in_buffer.data(),
-                        recv_count.data(), recv_at.data(), MPI_BYTE, MPI_COMM_WORLD),
-          "MPI_Alltoallv (exchange)");
     std::vector<std::vector<std::byte>> received(n);
-    for (std::size_t r = 0; r < n; ++r)
-      received[r].assign(in_buffer.begin() + recv_at[r], in_buffer.begin() + recv_at[r] + recv_count[r]);
+    received[static_cast<std::size_t>(rank_)] = send[static_cast<std::size_t>(rank_)];
+    std::vector<MPI_Request> sends;
+    for (std::size_t r = 0; r < n; ++r) {
+      if (static_cast<int>(r) == rank_ || send[r].empty()) continue;
+      sends.emplace_back();
+      check(MPI_Issend(send[r].data(), as_count(send[r].size(), "exchange"), MPI_BYTE, static_cast<int>(r), tag,
+                       MPI_COMM_WORLD, &sends.back()),
+            "MPI_Issend (exchange)");
+    }
+    MPI_Request barrier = MPI_REQUEST_NULL;
+    bool in_barrier = false;
+    for (;;) {
+      int arrived = 0;
+      MPI_Status status;
+      check(MPI_Iprobe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe (exchange)");
+      if (arrived) {
+        int count = 0;
+        MPI_Get_count(&status, MPI_BYTE, &count);
+        std::vector<std::byte>& bytes = received[static_cast<std::size_t>(status.MPI_SOURCE)];
+        bytes.resize(static_cast<std::size_t>(count));
+        check(MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+              "MPI_Recv (exchange)");
+        continue;
+      }
+      if (!in_barrier) {
+        int sent = 0;
+        check(MPI_Testall(static_cast<int>(sends.size()), sends.data(), &sent, MPI_STATUSES_IGNORE),
+              "MPI_Testall (exchange)");
+        if (sent) {
+          check(MPI_Ibarrier(MPI_COMM_WORLD, &barrier), "MPI_Ibarrier (exchange)");
+          in_barrier = true;
+        }
+      } else {
+        int done = 0;
+        check(MPI_Test(&barrier, &done, MPI_STATUS_IGNORE), "MPI_Test (exchange)");
+        if (done) break;
+      }
+    }
     return received;
   }
 #endif

@@ -39,7 +39,10 @@ class MpiContext {
   /// Every rank's x, by rank.
   std::vector<std::int64_t> all_gather(std::int64_t x) const;
   /// send[r] goes to rank r; returns what each rank sent to this one, by
-  /// rank (MPI_Alltoall of the sizes, then MPI_Alltoallv).
+  /// rank. Messages pass only between the ranks that have something for
+  /// each other (a sparse exchange: synchronous sends, probed receives and
+  /// a non-blocking barrier), never all to all. One message is at most
+  /// 2 GiB (MPI's int count).
   std::vector<std::vector<std::byte>> exchange(const std::vector<std::vector<std::byte>>& send) const;
   /// Rank 0 gets every rank's bytes, by rank; the others get nothing.
   std::vector<std::vector<std::byte>> gather(const std::vector<std::byte>& mine) const;
@@ -54,6 +57,7 @@ class MpiContext {
  private:
   bool active_ = false;
   int rank_ = 0, size_ = 1;
+  mutable unsigned exchange_sequence_ = 0;  // exchange(): alternating tags
 };
 
 /// The process's world: the one main() made (set_mpi_world), or a world of
