@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -246,6 +247,58 @@ TEST(ParallelPacking, ChosenParticlesRoundTripWithTheirWholeState) {
   }
   EXPECT_EQ(q.derived_float.rate.size(), 3u);  // derived fields follow the size
   EXPECT_THROW(unpack_particles<3>(q, std::vector<std::byte>(94)), std::invalid_argument);
+}
+
+TEST(ParallelPacking, RunsInIdOrderMergeIntoTheWholeSetInIdOrder) {
+  // A gather's packings: each rank's particles in id order; ids interleaved
+  // across the ranks; one rank empty. The merge equals the whole set
+  // sorted by id, field by field.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::size_t n = 5000;
+  std::vector<std::uint32_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = static_cast<std::uint32_t>(3 * i + 1);
+  std::shuffle(ids.begin(), ids.end(), rng);
+  ParticleArrays<2> all;
+  all.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    all.position[i] = Vec<2>{{u(rng), u(rng)}};
+    all.velocity[i] = Vec<2>{{u(rng), -u(rng)}};
+    all.velocity_old[i] = Vec<2>{{u(rng), 2.0}};
+    all.density[i] = 1000 + u(rng);
+    all.density_old[i] = 1000 - u(rng);
+    all.id[i] = ids[i];
+    all.mk[i] = static_cast<std::uint16_t>(i % 5);
+    all.kind[i] = i % 3 ? ParticleKind::Fluid : ParticleKind::FixedBound;
+  }
+  std::vector<std::vector<std::uint32_t>> share(4);  // rank 2 holds none
+  for (std::uint32_t i = 0; i < n; ++i) share[i % 7 < 3 ? 0 : (i % 7 < 5 ? 1 : 3)].push_back(i);
+  std::vector<std::vector<std::byte>> packings;
+  for (auto& mine : share) {
+    std::sort(mine.begin(), mine.end(), [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
+    packings.push_back(pack_particles<2>(all, mine));
+  }
+  const ParticleArrays<2> merged = unpack_particles_merged_by_id<2>(packings, true);
+  ASSERT_EQ(merged.size(), n);
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    ASSERT_EQ(merged.id[k], all.id[i]) << k;
+    EXPECT_EQ(merged.mk[k], all.mk[i]);
+    EXPECT_EQ(merged.kind[k], all.kind[i]);
+    EXPECT_EQ(merged.density[k], all.density[i]);
+    EXPECT_EQ(merged.density_old[k], all.density_old[i]);
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_EQ(merged.position[k][a], all.position[i][a]);
+      EXPECT_EQ(merged.velocity[k][a], all.velocity[i][a]);
+      EXPECT_EQ(merged.velocity_old[k][a], all.velocity_old[i][a]);
+    }
+  }
+  EXPECT_EQ(merged.derived_float.rate.size(), n);
+  EXPECT_EQ(unpack_particles_merged_by_id<2>({}, true).size(), 0u);
+  EXPECT_THROW(unpack_particles_merged_by_id<2>({std::vector<std::byte>(3)}, true), std::invalid_argument);
 }
 
 TEST(ParallelLoadBalance, ImbalanceIsTheLargestLoadOverTheMean) {

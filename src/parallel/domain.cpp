@@ -134,26 +134,17 @@ void ParallelDomain<D>::detach_halos(ParticleArrays<D>& p) const {
 
 template <int D>
 ParticleArrays<D> ParallelDomain<D>::gather(ParticleArrays<D>& p) const {
+  // Each rank packs its own particles in id order (the sorts run on every
+  // rank at once); rank 0 merges the runs, so its serial work is one pass.
   std::vector<std::uint32_t> mine(own_);
   std::iota(mine.begin(), mine.end(), 0u);
+  std::sort(mine.begin(), mine.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
   const auto all = mpi_.gather(pack_particles<D>(p, mine));
-  ParticleArrays<D> out;
-  out.derived_in_float = p.derived_in_float;
-  for (const auto& bytes : all) unpack_particles<D>(out, bytes);
-  // By id.
-  std::vector<std::uint32_t> order(out.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return out.id[a] < out.id[b]; });
-  ParticleArrays<D> sorted;
-  sorted.derived_in_float = out.derived_in_float;
-  ParticleArrays<D>::for_each_carried_field(sorted, out, [&](auto& to, auto& from) {
-    to.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) to[k] = from[order[k]];
-  });
-  sorted.resize(order.size());
-  sorted.moving = p.moving;
-  sorted.walls = p.walls;
-  return sorted;
+  ParticleArrays<D> out = unpack_particles_merged_by_id<D>(all, p.derived_in_float);
+  if (mpi_.rank() != 0) return out;  // empty
+  out.moving = p.moving;
+  out.walls = p.walls;
+  return out;
 }
 
 template class ParallelDomain<2>;

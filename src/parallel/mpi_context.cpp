@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -163,6 +164,10 @@ std::vector<std::vector<std::byte>> MpiContext::exchange(const std::vector<std::
         check(MPI_Test(&barrier, &done, MPI_STATUS_IGNORE), "MPI_Test (exchange)");
         if (done) break;
       }
+      // Nothing yet: let another process have the core, as MPI's own
+      // blocking calls do when ranks outnumber cores (mpirun
+      // --oversubscribe); with a core each it returns at once.
+      std::this_thread::yield();
     }
     return received;
   }
