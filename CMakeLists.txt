@@ -223,13 +223,29 @@ if(DAMSPH_BUILD_TESTS)
     add_test(NAME Mpi.Run.TurinGate3D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
              $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/cases/turin-flat-coarse.xml 0.06 0.12
              ${CMAKE_BINARY_DIR}/mpi-run-3d)
+    # The same with mDBC walls, shifting and bed friction, whose passes reach
+    # beyond the force loop's neighbours (wider halos, halos kept for the
+    # shift, a reduction of the water columns): Martin & Moyce's collapse
+    # (N = 20: 1,555 particles, symplectic, no-slip walls, shifting of every
+    # particle with the free-surface treatment) and SPHERIC test 2 (dp 0.0667:
+    # 15,198 particles, Verlet, free-slip walls, shifting away from them).
+    add_test(NAME Mpi.Run.MdbcShiftBed2D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
+             $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/validation/cases/martin-moyce-n2-1.xml
+             0.0028575 0.1 ${CMAKE_BINARY_DIR}/mpi-run-physics-2d
+             Boundary=2 SlipMode=2 Shifting=3 ShiftTFS=1.5 BedFrictionManning=0.0093 TimeOut=0.005)
+    add_test(NAME Mpi.Run.MdbcShiftBed3D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
+             $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/validation/cases/spheric-test2.xml
+             0.0667 0.1 ${CMAKE_BINARY_DIR}/mpi-run-physics-3d
+             Boundary=2 SlipMode=3 Shifting=2 BedFrictionManning=0.0093 StepAlgorithm=1 VerletSteps=40
+             TimeOut=0.01)
     # `damsph bench` under mpirun prints the parallel line (ranks, halos, exchange time).
     add_test(NAME Mpi.Bench COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
              $<TARGET_FILE:damsph> bench --dp 0.03 --steps 3 --threads 1)
     set_tests_properties(Mpi.Bench PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
       "parallel: 2 ranks x 1 threads; per evaluation of the forces [0-9]+ halo particles" ENVIRONMENT
       "${DAMSPH_MPI_TEST_ENV}")
-    set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D PROPERTIES TIMEOUT 300 ENVIRONMENT
+    set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D Mpi.Run.MdbcShiftBed2D Mpi.Run.MdbcShiftBed3D
+      PROPERTIES TIMEOUT 300 ENVIRONMENT
       "${DAMSPH_MPI_TEST_ENV}")
   endif()
   add_test(NAME Validate.QuickSuite COMMAND damsph validate --no-plot -o ${CMAKE_BINARY_DIR}/validate-quick)

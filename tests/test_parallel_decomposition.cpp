@@ -11,6 +11,7 @@
 
 #include "parallel/decomposition.hpp"
 #include "parallel/halo.hpp"
+#include "parallel/halo_reach.hpp"
 #include "parallel/particle_packing.hpp"
 
 namespace damsph {
@@ -181,6 +182,82 @@ TEST(ParallelHalo, EveryNeighbourAcrossABoxIsInTheHalo) {
       check_halos<2>(ranks, reach);
       check_halos<3>(ranks, reach);
     }
+}
+
+// mDBC runs (halo_reach.hpp): the fluid within fluid_cells[a] of a box
+// along each axis, the walls within cells[a] only; brute force over the
+// cells of every particle.
+template <int D>
+void check_halo_by_kind(int ranks) {
+  const CellGridShape<D> shape = grid_for<D>(0.1, 2);
+  const std::vector<Vec<D>> p = dam_break_cloud<D>(D == 2 ? 3000 : 4000, 11);
+  std::vector<ParticleKind> kind(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) kind[i] = i % 3 == 0 ? ParticleKind::FixedBound : ParticleKind::Fluid;
+  HaloReach<D> reach = search_halo_reach<D>(shape);
+  for (int a = 0; a < D; ++a) reach.fluid_cells[a] = reach.cells[a] + 1 + 2 * a;  // anisotropic, wider than cells
+  const Decomposition<D> d = bisect<D>(shape, ranks, local_axis_counts<D>(shape, p));
+  std::vector<std::vector<std::uint32_t>> own(static_cast<std::size_t>(ranks));
+  for (std::uint32_t i = 0; i < p.size(); ++i) own[static_cast<std::size_t>(d.owner_of(p[i]))].push_back(i);
+  std::vector<std::set<std::uint32_t>> halo(static_cast<std::size_t>(ranks));
+  for (int r = 0; r < ranks; ++r) {
+    std::vector<Vec<D>> mine;
+    std::vector<ParticleKind> mine_kind;
+    for (std::uint32_t i : own[static_cast<std::size_t>(r)]) mine.push_back(p[i]), mine_kind.push_back(kind[i]);
+    const auto sends = halo_sends<D>(d, r, mine.data(), mine_kind.data(), mine.size(), reach);
+    for (int s = 0; s < ranks; ++s)
+      for (std::uint32_t k : sends[static_cast<std::size_t>(s)]) {
+        ASSERT_NE(s, r);
+        ASSERT_TRUE(halo[static_cast<std::size_t>(s)].insert(own[static_cast<std::size_t>(r)][k]).second);
+      }
+  }
+  std::size_t fluid_beyond_walls = 0;
+  for (int s = 0; s < ranks; ++s) {
+    const CellBox<D>& box = d.boxes[static_cast<std::size_t>(s)];
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      if (d.owner_of(p[i]) == s) continue;
+      int c[D];
+      for (int a = 0; a < D; ++a) c[a] = shape.coordinate(p[i][a], a);
+      const bool fluid = kind[i] == ParticleKind::Fluid;
+      const bool expected = box.near(c, fluid ? reach.fluid_cells : reach.cells);
+      fluid_beyond_walls += fluid && expected && !box.near(c, reach.cells);
+      ASSERT_EQ(halo[static_cast<std::size_t>(s)].count(i) == 1, expected)
+          << "rank " << s << ", particle " << i << (fluid ? " (fluid)" : " (wall)");
+    }
+  }
+  if (ranks > 1) {
+    EXPECT_GT(fluid_beyond_walls, 50u);  // the wider fluid reach was exercised
+  }
+}
+
+TEST(ParallelHalo, FluidReachesFartherThanWallsWhereAsked) {
+  for (int ranks : {1, 2, 3, 5}) {
+    check_halo_by_kind<2>(ranks);
+    check_halo_by_kind<3>(ranks);
+  }
+}
+
+// The mDBC reach: per axis, the search's reach twice plus the cells a ghost
+// node can lie from its wall (a point moved by w cells moves by at most
+// ceil(w) cells; one more on a whole w, for the rounding of x + normal); an
+// axis no normal has a component along stays the search's; a moving wall's
+// normal counts its length on every axis (its body may turn it).
+TEST(ParallelHalo, MdbcReachFollowsTheNormalsAxisByAxis) {
+  const CellGridShape<3> shape = grid_for<3>(0.1, 2);  // cells of 0.05
+  MdbcWallFields<3> walls;
+  walls.reference_normal_by_id = {Vec<3>{{0, 0, 0}}, Vec<3>{{0, 0, 0.12}}, Vec<3>{{-0.05, 0, 0}},
+                                  Vec<3>{{0, 0, 0.02}}};
+  MovingReferences fixed;
+  const HaloReach<3> r = mdbc_halo_reach<3>(shape, walls, fixed);
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(r.cells[a], 2);
+  EXPECT_EQ(r.fluid_cells[0], 2 + 2 + 2);  // 0.05 m: one whole cell, and one for the rounding
+  EXPECT_EQ(r.fluid_cells[1], 2);          // no normal along y
+  EXPECT_EQ(r.fluid_cells[2], 2 + 3 + 2);  // 0.12 m: 2.4 cells, at most 3
+  // The floor's wall (id 1) on a body: its 0.12 m on every axis.
+  const MovingReferences moving = MovingReferences::from({{1u, Point3{0, 0, 0}}});
+  const HaloReach<3> m = mdbc_halo_reach<3>(shape, walls, moving);
+  EXPECT_EQ(m.fluid_cells[0], 2 + 3 + 2);
+  EXPECT_EQ(m.fluid_cells[1], 2 + 3 + 2);
+  EXPECT_EQ(m.fluid_cells[2], 2 + 3 + 2);
 }
 
 TEST(ParallelHalo, MigrationHandsOverExactlyTheParticlesThatLeftTheBox) {

@@ -49,9 +49,10 @@ struct BenchRun {
   PhaseTimes phases;
   double gpu_bytes = 0;  // device memory the backend took (after its first step)
   // Parallel runs (mpirun): all ranks' halo particles and bytes sent per
-  // evaluation of the forces, and the slowest rank's seconds in exchanges.
+  // evaluation of the forces (and bed friction's column sums), and the
+  // slowest rank's seconds in exchanges.
   int ranks = 1;
-  double halo_particles = 0, halo_bytes = 0, exchange_seconds = 0;
+  double halo_particles = 0, halo_bytes = 0, column_bytes = 0, exchange_seconds = 0;
 };
 
 /// The case's particles are freed once the solver has its own, as `damsph
@@ -91,6 +92,8 @@ BenchRun run_once(const BenchOptions& o, const SolverSettings& settings, Initial
         mpi.sum(static_cast<std::int64_t>(now.halo_particles - exchanged.halo_particles))) / evaluations;
     r.halo_bytes =
         static_cast<double>(mpi.sum(static_cast<std::int64_t>(now.halo_bytes - exchanged.halo_bytes))) / evaluations;
+    r.column_bytes = static_cast<double>(
+        mpi.sum(static_cast<std::int64_t>(now.column_bytes - exchanged.column_bytes))) / evaluations;
     r.exchange_seconds = -mpi.min(-(now.seconds - exchanged.seconds));
   }
   return r;
@@ -196,6 +199,9 @@ int bench_job(const BenchOptions& o) {
                    r.ranks, omp_get_max_threads(), r.halo_particles, r.halo_bytes / 1e6,
                    1e3 * r.exchange_seconds / static_cast<double>(std::max<std::int64_t>(r.steps, 1)),
                    100 * r.exchange_seconds / std::max(r.wall, 1e-12));
+      if (r.column_bytes > 0)
+        fmt::print("          bed friction: {:.3f} MB of water-column sums per evaluation of the forces sent over "
+                   "all ranks\n", r.column_bytes / 1e6);
       if (runs.size() > 1)
         fmt::print("          runs: wall min {:.2f} s, median {:.2f} s, max {:.2f} s\n",
                    runs.front().wall, r.wall, runs.back().wall);

@@ -399,10 +399,7 @@ int run_job(const RunOptions& options) {
       // What a parallel run does not take yet (docs/parallel.md), refused on
       // every rank alike, before the ranks agree.
       std::string what, instead;
-      if (settings.boundary == 2) what = "mDBC walls (Boundary 2)", instead = "or with Boundary 1";
-      else if (settings.shifting != 0) what = "particle shifting (Shifting)", instead = "or with Shifting 0";
-      else if (settings.bed_manning > 0) what = "bed friction (BedFrictionManning)", instead = "or without it";
-      else if (o.backend != "cpu") what = "the " + o.backend + " backend", instead = "or with --backend cpu";
+      if (o.backend != "cpu") what = "the " + o.backend + " backend", instead = "or with --backend cpu";
       if (!what.empty()) {
         if (root)
           std::cerr << "damsph: error: " << case_file << ": parallel runs (mpirun) do not take " << what

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "backends/bed_columns.hpp"
 #include "backends/particle_arrays.hpp"
 #include "neighbors/cell_grid.hpp"
 #include "physics/motion.hpp"
@@ -117,9 +118,17 @@ class Backend {
     (void)owned;
     throw std::logic_error(std::string("backend '") + name() + "' does not run in parallel runs yet");
   }
-  /// Drops the particles outside the owned cells (after compute_rates:
-  /// their rates, and those of the rest, stay aligned with them).
+  /// Drops the particles outside the owned cells (after compute_rates, or
+  /// after compute_shifting: their rates and shifts, and those of the rest,
+  /// stay aligned with them).
   virtual void drop_halos() { throw std::logic_error("drop_halos: not a parallel backend"); }
+  /// Parallel runs with bed friction: `reduce` combines the water columns
+  /// this process sums over its own particles with the other processes'
+  /// (backends/bed_columns.hpp) before the friction is applied.
+  virtual void set_bed_column_reduction(BedColumnReduction<D> reduce) {
+    (void)reduce;
+    throw std::logic_error(std::string("backend '") + name() + "' does not take bed friction in parallel runs yet");
+  }
 };
 
 }  // namespace damsph

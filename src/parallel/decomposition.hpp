@@ -42,6 +42,12 @@ struct CellBox {
       if (c[a] < lo[a] - margin || c[a] >= hi[a] + margin) return false;
     return true;
   }
+  /// The same with margin[a] cells along axis a.
+  bool near(const int* c, const int* margin) const {
+    for (int a = 0; a < D; ++a)
+      if (c[a] < lo[a] - margin[a] || c[a] >= hi[a] + margin[a]) return false;
+    return true;
+  }
   std::int64_t cells() const {
     std::int64_t n = 1;
     for (int a = 0; a < D; ++a) n *= hi[a] - lo[a];

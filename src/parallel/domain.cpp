@@ -74,9 +74,9 @@ std::string ParallelDomain<D>::rebalance_if_needed(ParticleArrays<D>& p, double 
 }
 
 template <int D>
-ExchangeReport ParallelDomain<D>::attach_halos(ParticleArrays<D>& p) {
+ExchangeReport ParallelDomain<D>::attach_halos(ParticleArrays<D>& p, const HaloReach<D>& reach) {
   own_ = p.size();
-  const auto sends = halo_sends<D>(decomposition_, mpi_.rank(), p.position.data(), p.size());
+  const auto sends = halo_sends<D>(decomposition_, mpi_.rank(), p.position.data(), p.kind.data(), p.size(), reach);
   ExchangeReport report;
   std::vector<std::vector<std::byte>> send(sends.size());
   for (std::size_t r = 0; r < sends.size(); ++r) {

@@ -14,6 +14,7 @@
 
 #include "backends/particle_arrays.hpp"
 #include "parallel/decomposition.hpp"
+#include "parallel/halo_reach.hpp"
 #include "parallel/mpi_context.hpp"
 
 namespace damsph {
@@ -41,9 +42,10 @@ class ParallelDomain {
   /// migration it implies. Returns the log line ("" when nothing changed).
   std::string rebalance_if_needed(ParticleArrays<D>& p, double time, std::int64_t step);
   /// Appends to p the copies of the other ranks' particles in the cells
-  /// within `reach` of this rank's box; p's first own() particles stay
-  /// its own.
-  ExchangeReport attach_halos(ParticleArrays<D>& p);
+  /// within `reach` of this rank's box (by default the neighbour search's;
+  /// every rank passes the same); p's first own() particles stay its own.
+  ExchangeReport attach_halos(ParticleArrays<D>& p, const HaloReach<D>& reach);
+  ExchangeReport attach_halos(ParticleArrays<D>& p) { return attach_halos(p, search_halo_reach<D>(shape_)); }
   /// Drops the halo copies.
   void detach_halos(ParticleArrays<D>& p) const;
   /// Rank 0 gets every rank's own particles, ordered by id (the order does

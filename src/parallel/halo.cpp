@@ -4,11 +4,11 @@ namespace damsph {
 
 namespace {
 
-// Whether boxes a and b, each grown by `margin` cells, overlap.
+// Whether boxes a and b, each grown by margin[x] cells along each axis x, overlap.
 template <int D>
-bool near_each_other(const CellBox<D>& a, const CellBox<D>& b, int margin) {
+bool near_each_other(const CellBox<D>& a, const CellBox<D>& b, const int* margin) {
   for (int x = 0; x < D; ++x)
-    if (a.hi[x] + margin <= b.lo[x] - margin || b.hi[x] + margin <= a.lo[x] - margin) return false;
+    if (a.hi[x] + margin[x] <= b.lo[x] - margin[x] || b.hi[x] + margin[x] <= a.lo[x] - margin[x]) return false;
   return true;
 }
 
@@ -16,15 +16,18 @@ bool near_each_other(const CellBox<D>& a, const CellBox<D>& b, int margin) {
 
 template <int D>
 std::vector<std::vector<std::uint32_t>> halo_sends(const Decomposition<D>& d, int rank,
-                                                   const Vec<D>* position, std::size_t count) {
+                                                   const Vec<D>* position, const ParticleKind* kind,
+                                                   std::size_t count, const HaloReach<D>& halo_reach) {
   std::vector<std::vector<std::uint32_t>> sends(static_cast<std::size_t>(d.ranks()));
-  const int reach = d.shape.reach;
+  // The widest reach (the fluid's) selects the ranks and the inner part;
+  // each particle is then tested with its kind's.
+  const int* reach = halo_reach.fluid_cells;
   const CellBox<D>& own = d.boxes[static_cast<std::size_t>(rank)];
   // The ranks whose halos can reach into this box, and the box's inner part,
   // farther than `reach` cells from its faces, which no other halo reaches.
   std::vector<int> near, all;
   CellBox<D> inner = own;
-  for (int a = 0; a < D; ++a) inner.lo[a] += reach, inner.hi[a] -= reach;
+  for (int a = 0; a < D; ++a) inner.lo[a] += reach[a], inner.hi[a] -= reach[a];
   for (int s = 0; s < d.ranks(); ++s) {
     const CellBox<D>& b = d.boxes[static_cast<std::size_t>(s)];
     if (s == rank || b.cells() == 0) continue;
@@ -35,9 +38,10 @@ std::vector<std::vector<std::uint32_t>> halo_sends(const Decomposition<D>& d, in
     int c[D];
     for (int a = 0; a < D; ++a) c[a] = d.shape.coordinate(position[i][a], a);
     if (inner.contains(c)) continue;
+    const int* mine = kind == nullptr || kind[i] == ParticleKind::Fluid ? halo_reach.fluid_cells : halo_reach.cells;
     // A particle outside its own box (not migrated yet) is tested against every rank.
     for (int s : own.contains(c) ? near : all)
-      if (d.boxes[static_cast<std::size_t>(s)].near(c, reach)) sends[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(i));
+      if (d.boxes[static_cast<std::size_t>(s)].near(c, mine)) sends[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(i));
   }
   return sends;
 }
@@ -57,8 +61,10 @@ std::vector<std::vector<std::uint32_t>> migration_sends(const Decomposition<D>& 
   return moves;
 }
 
-template std::vector<std::vector<std::uint32_t>> halo_sends<2>(const Decomposition<2>&, int, const Vec<2>*, std::size_t);
-template std::vector<std::vector<std::uint32_t>> halo_sends<3>(const Decomposition<3>&, int, const Vec<3>*, std::size_t);
+template std::vector<std::vector<std::uint32_t>> halo_sends<2>(const Decomposition<2>&, int, const Vec<2>*,
+                                                                const ParticleKind*, std::size_t, const HaloReach<2>&);
+template std::vector<std::vector<std::uint32_t>> halo_sends<3>(const Decomposition<3>&, int, const Vec<3>*,
+                                                                const ParticleKind*, std::size_t, const HaloReach<3>&);
 template std::vector<std::vector<std::uint32_t>> migration_sends<2>(const Decomposition<2>&, int, const Vec<2>*, std::size_t);
 template std::vector<std::vector<std::uint32_t>> migration_sends<3>(const Decomposition<3>&, int, const Vec<3>*, std::size_t);
 

@@ -10,6 +10,7 @@
 
 #include "backends/cpu/cpu_backend.hpp"
 #include "backends/cuda/cuda_backend.hpp"
+#include "parallel/bed_column_reduction.hpp"
 #include "physics/time_step.hpp"
 #include "solver/motion_timeline.hpp"
 #include "solver/physics_setup.hpp"
@@ -141,10 +142,42 @@ void Simulation<D>::place_boundaries(double t) {
 }
 
 template <int D>
-void Simulation<D>::evaluate_rates(RateSummary* summary) {
+void Simulation<D>::prepare_parallel_passes() {
+  // Once, at a parallel run's first evaluation of the rates: what the passes
+  // other than the force loop need of the other ranks (docs/parallel.md).
+  if (parallel_passes_ready_) return;
+  parallel_passes_ready_ = true;
+  // mDBC walls take their state from the fluid around their ghost nodes:
+  // wider halos, so that each rank extrapolates the walls its particles
+  // see from the same neighbours as one process.
+  // Every rank holds the normals by id, so all find the same reach; the
+  // largest over the ranks is taken all the same, since a rank selects what
+  // it sends with the reach its receivers' passes need.
+  const ParticleArrays<D>& p = backend_->host_particles();
+  halo_reach_ = physics_.walls.model == BoundaryModel::Mdbc ? mdbc_halo_reach<D>(grid_shape_, p.walls, p.moving)
+                                                            : search_halo_reach<D>(grid_shape_);
+  for (int& cells : halo_reach_.fluid_cells) cells = static_cast<int>(-parallel_->mpi().min(-static_cast<double>(cells)));
+  // Bed friction sums over whole water columns, which the boxes cut.
+  if (physics_.bed_friction.manning > 0)
+    backend_->set_bed_column_reduction([this](BedColumns<D>& columns) {
+      const std::int64_t sent = reduce_bed_columns<D>(parallel_->mpi(), parallel_->decomposition(), columns);
+      exchange_.column_bytes += static_cast<double>(sent);
+    });
+}
+
+template <int D>
+void Simulation<D>::release_halos() {
+  if (!halos_attached_) return;
+  backend_->drop_halos();
+  halos_attached_ = false;
+}
+
+template <int D>
+void Simulation<D>::evaluate_rates(RateSummary* summary, bool keep_halos) {
   if (parallel_) {
     // Own particles only between evaluations: migrate them, rebalance at
     // the start of a step if the loads call for it, add the halo copies.
+    prepare_parallel_passes();
     const auto e0 = std::chrono::steady_clock::now();
     ParticleArrays<D>& p = backend_->host_particles();
     parallel_->migrate(p);
@@ -152,7 +185,7 @@ void Simulation<D>::evaluate_rates(RateSummary* summary) {
       const std::string line = parallel_->rebalance_if_needed(p, counters_.time, counters_.step);
       if (!line.empty()) pending_log_.push_back(line);
     }
-    const ExchangeReport halo = parallel_->attach_halos(p);
+    const ExchangeReport halo = parallel_->attach_halos(p, halo_reach_);
     exchange_.halo_particles += static_cast<double>(halo.particles);
     exchange_.halo_bytes += static_cast<double>(halo.bytes);
     exchange_.evaluations += 1;
@@ -173,10 +206,14 @@ void Simulation<D>::evaluate_rates(RateSummary* summary) {
     // The bad particle by id: dropping the halo copies moves the indices.
     const std::int64_t bad_id =
         s.non_finite >= 0 ? std::int64_t{backend_->host_particles().id[static_cast<std::size_t>(s.non_finite)]} : -1;
-    backend_->drop_halos();
-    if (bad_id >= 0) {
-      const auto& ids = backend_->host_particles().id;
-      s.non_finite = std::find(ids.begin(), ids.end(), static_cast<std::uint32_t>(bad_id)) - ids.begin();
+    if (keep_halos && bad_id < 0) {
+      halos_attached_ = true;
+    } else {
+      backend_->drop_halos();
+      if (bad_id >= 0) {
+        const auto& ids = backend_->host_particles().id;
+        s.non_finite = std::find(ids.begin(), ids.end(), static_cast<std::uint32_t>(bad_id)) - ids.begin();
+      }
     }
     // The whole run's limits: minima and maxima do not depend on the order.
     const MpiContext& mpi = parallel_->mpi();
@@ -215,20 +252,25 @@ StepReport Simulation<D>::step() {
     gathered_ = ParticleArrays<D>{};
     gathered_valid_ = false;
   }
+  // Shifting reads the neighbours after the rates of the evaluation it
+  // follows: a parallel run keeps the halos for it (evaluate_rates), and
+  // drops them before the integration.
+  const bool shifting = physics_.shifting.mode != ShiftingMode::None;
+  const bool symplectic = settings_.step_algorithm == StepAlgorithm::Symplectic;
   RateSummary rates;
-  evaluate_rates(&rates);
+  evaluate_rates(&rates, shifting && !symplectic);
   const std::int64_t clamped_before = counters_.dt_clamped;
   const double dt = time_step(rates);
   const double t = counters_.time;
   const Real rho0 = physics_.eos.rho0;
-  const bool shifting = physics_.shifting.mode != ShiftingMode::None;
-  if (settings_.step_algorithm == StepAlgorithm::Symplectic) {
+  if (symplectic) {
     backend_->symplectic_predictor(dt, rho0);
     place_boundaries(t + 0.5 * dt);
-    evaluate_rates(nullptr);
+    evaluate_rates(nullptr, shifting);
     // Shifting from the corrector's state (DualSPHysics: its interaction),
     // added to the corrector's positions.
     if (shifting) backend_->compute_shifting(physics_, dt);
+    release_halos();
     backend_->symplectic_corrector(dt, rho0, physics_.mirror_y0);
     if (shifting) backend_->apply_shifting(physics_.mirror_y0);
   } else {
@@ -237,6 +279,7 @@ StepReport Simulation<D>::step() {
     const bool euler = counters_.step == 0 ||
                        (settings_.verlet_steps > 0 && (counters_.step + 1) % settings_.verlet_steps == 0);
     if (shifting) backend_->compute_shifting(physics_, dt);
+    release_halos();
     backend_->verlet_step(dt, euler, rho0, physics_.mirror_y0);
     if (shifting) backend_->apply_shifting(physics_.mirror_y0);
   }
@@ -366,15 +409,6 @@ const ParticleArrays<D>& Simulation<D>::particles() {
 
 template <int D>
 void Simulation<D>::run_in_parallel(const MpiContext& mpi, double rebalance_threshold) {
-  if (physics_.walls.model == BoundaryModel::Mdbc)
-    throw std::invalid_argument("parallel runs (mpirun) do not take mDBC walls (Boundary 2) yet: run it in one "
-                                "process, or with Boundary 1 (docs/parallel.md)");
-  if (physics_.shifting.mode != ShiftingMode::None)
-    throw std::invalid_argument("parallel runs (mpirun) do not take particle shifting (Shifting) yet: run it in "
-                                "one process, or with Shifting 0 (docs/parallel.md)");
-  if (physics_.bed_friction.manning > 0)
-    throw std::invalid_argument("parallel runs (mpirun) do not take bed friction (BedFrictionManning) yet: run it "
-                                "in one process (docs/parallel.md)");
   if (std::string(backend_->name()) != "cpu")
     throw std::invalid_argument(std::string("parallel runs (mpirun) run the cpu backend only (not ") +
                                 backend_->name() + ") yet (docs/parallel.md)");

@@ -132,17 +132,18 @@ class Simulation {
   /// and run() are collective, particles() is the whole run's on rank 0 (in
   /// id order) and empty elsewhere, and only rank 0 calls the observer's
   /// on_output, on_step, on_exclusions, on_gauges and on_log. Throws
-  /// std::invalid_argument for what parallel runs do not take yet (mDBC
-  /// walls, shifting, bed friction, another backend than cpu).
+  /// std::invalid_argument for what parallel runs do not take yet (another
+  /// backend than cpu).
   void run_in_parallel(const MpiContext& mpi, double rebalance_threshold = 0.10);
   bool parallel() const { return parallel_ != nullptr; }
   /// The run's particle count (every rank's, summed, in a parallel run: as
   /// of the last step).
   std::size_t total_size() const { return parallel_ ? total_size_ : size(); }
-  /// Halo particles and bytes this rank sent per evaluation of the rates,
-  /// averaged since the start; the seconds spent exchanging.
+  /// Halo particles and bytes this rank sent, and bytes of bed friction's
+  /// water columns, summed since the start over `evaluations` evaluations
+  /// of the rates; the seconds spent exchanging (halos, migration).
   struct ExchangeStats {
-    double halo_particles = 0, halo_bytes = 0, seconds = 0;
+    double halo_particles = 0, halo_bytes = 0, column_bytes = 0, seconds = 0;
     std::int64_t evaluations = 0;
   };
   const ExchangeStats& exchange_stats() const { return exchange_; }
@@ -152,7 +153,12 @@ class Simulation {
   void place_boundaries(double t);
   const CellGridShape<D>& grid_shape() const { return grid_shape_; }
   double time_step(const RateSummary& rates);
-  void evaluate_rates(RateSummary* summary);
+  /// The rates at the present state. In a parallel run the halo copies are
+  /// attached for it and dropped after it, or with keep_halos kept until
+  /// release_halos(), for a pass that reads the neighbours after the rates
+  /// (shifting).
+  void evaluate_rates(RateSummary* summary, bool keep_halos = false);
+  void release_halos();
   std::vector<ExcludedParticle> exclude_particles();
   void check_exclusion_limit() const;
   void record_gauges(RunObserver<D>& observer);
@@ -180,6 +186,10 @@ class Simulation {
   std::size_t total_size_ = 0;
   std::vector<std::string> pending_log_;
   ExchangeStats exchange_;
+  bool halos_attached_ = false;    // evaluate_rates kept them (keep_halos)
+  bool parallel_passes_ready_ = false;
+  HaloReach<D> halo_reach_{};      // cells, per axis, of the halos this run's passes need
+  void prepare_parallel_passes();
   void share_out(RunObserver<D>& observer);
   std::vector<ExcludedParticle> gathered_exclusions() const;
 };

@@ -4,10 +4,30 @@
 # killed mid-run ends the whole run without a hang, and the run resumes from
 # its checkpoint with another N to the same final state.
 #
-# Usage: parallel_run_test.sh DAMSPH MPIEXEC CASE DP TMAX WORKDIR
+# Usage: parallel_run_test.sh DAMSPH MPIEXEC CASE DP TMAX WORKDIR [KEY=VALUE ...]
+# The KEY=VALUE pairs set execution parameters of the case (replacing the
+# case's own), e.g. Boundary=2 SlipMode=2 Shifting=3.
 set -euo pipefail
 damsph=$1 mpiexec=$2 case=$3 dp=$4 tmax=$5 work=$6
+shift 6
 rm -rf "$work" && mkdir -p "$work"
+if [ $# -gt 0 ]; then
+  # The case with those parameters.
+  /usr/bin/python3 - "$case" "$work/case.xml" "$@" <<'PY'
+import re, sys
+src, out, pairs = sys.argv[1], sys.argv[2], sys.argv[3:]
+xml = open(src).read()
+for pair in pairs:
+    key, value = pair.split("=", 1)
+    element = f'<parameter key="{key}" value="{value}" />'
+    own = re.compile(r'<parameter\s+key="' + re.escape(key) + r'"[^>]*/>')
+    xml, n = own.subn(element, xml)
+    if n == 0:
+        xml = xml.replace("<parameters>", "<parameters>" + element, 1)
+open(out, "w").write(xml)
+PY
+  case="$work/case.xml"
+fi
 run() {  # ranks, output folder, extra arguments
   local n=$1 out=$2
   shift 2
@@ -89,14 +109,15 @@ bad = [f for f in a.keys() if not np.array_equal(a[f][:][ia], b[f][:][ib])]
 print("resumed on 3 ranks: final snapshot", os.path.basename(last), "equal to 1 rank's" if not bad else "differs: " + ", ".join(bad))
 sys.exit(1 if bad else 0)
 PY
-# What parallel runs do not take yet is refused on every rank, at once and
-# with the reason, not left to hang (mDBC walls here).
-src=$(dirname "$0")/../../validation/cases/martin-moyce-n2-1.xml
-sed 's|<parameters>|<parameters><parameter key="Boundary" value="2" />|' "$src" > "$work/mdbc.xml"
-if timeout 60 "$mpiexec" -np 2 --oversubscribe "$damsph" run "$work/mdbc.xml" -o "$work/mdbc" -q > "$work/mdbc.log" 2>&1; then
-  echo "FAIL: an mDBC case ran under mpirun"; exit 1
+# What parallel runs do not take yet (the CUDA backend) is refused on every
+# rank, at once and with the reason, not left to hang. Without a usable GPU
+# the backend is refused before that, for its own reason: either will do.
+if timeout 60 "$mpiexec" -np 2 --oversubscribe "$damsph" run "$case" -o "$work/cuda" --dp "$dp" --backend cuda -q \
+    > "$work/cuda.log" 2>&1; then
+  echo "FAIL: a cuda run ran under mpirun"; exit 1
 fi
-grep -q "do not take mDBC walls" "$work/mdbc.log" || { echo "FAIL: no reason given"; cat "$work/mdbc.log"; exit 1; }
-[ ! -e "$work/mdbc" ] || { echo "FAIL: the refused run left a folder"; exit 1; }
-echo "mDBC under mpirun: refused with the reason"
+grep -Eq "do not take the cuda backend|backend 'cuda'" "$work/cuda.log" ||
+  { echo "FAIL: no reason given"; cat "$work/cuda.log"; exit 1; }
+[ ! -e "$work/cuda" ] || { echo "FAIL: the refused run left a folder"; exit 1; }
+echo "the cuda backend under mpirun: refused with the reason ($(grep -Eo "do not take the cuda backend|backend 'cuda': [^(;]*[^(; ]" "$work/cuda.log" | head -1))"
 echo "PASS"

@@ -1,9 +1,10 @@
 // src/parallel under mpirun (ctest runs it with 1, 2, 3 and 4 ranks): the
 // case's particles distributed from rank 0, halos that hold exactly the
 // other ranks' particles of the cells next to a box (brute force, field by
-// field), migration and rebalancing that lose and duplicate nothing, and
-// the gather for output. Every rank builds the same global set from one
-// seed, so each can check its share against the whole.
+// field), migration and rebalancing that lose and duplicate nothing, the
+// gather for output, and bed friction's column sums. Every rank builds the
+// same global set from one seed, so each can check its share against the
+// whole.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <random>
 #include <set>
 
+#include "parallel/bed_column_reduction.hpp"
 #include "parallel/domain.hpp"
 #include "parallel/halo.hpp"
 
@@ -163,6 +165,64 @@ TEST(MpiParallelDomain, MigrationAndRebalanceKeepEveryParticleOnce) {
   } else {
     EXPECT_EQ(out.size(), 0u);
   }
+}
+
+// Bed friction's water columns (parallel/bed_column_reduction.hpp): each
+// rank sums its own particles; after the reduction every column its own
+// particles read (theirs and the next ones) holds the whole run's sums,
+// as a brute force over every particle gives them. With the bisection's
+// boxes and with boxes stacked along z (every rank under every column).
+void check_bed_columns(const Decomposition<3>& d, const ParticleArrays<3>& all) {
+  const BedColumnGrid<3> grid = BedColumnGrid<3>::of(d.shape, 0.02);
+  BedColumns<3> whole(grid), mine(grid);
+  std::vector<std::size_t> own;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const std::size_t c = grid.column(all.position[i]);
+    const bool is_mine = d.owner_of(all.position[i]) == world->rank();
+    if (is_mine) own.push_back(i);
+    for (BedColumns<3>* sums : {&whole, &mine}) {
+      if (sums == &mine && !is_mine) continue;
+      if (all.kind[i] == ParticleKind::Fluid) {
+        sums->volume[c] += std::int64_t{1} << 40 | all.id[i];  // every particle's its own bits
+        sums->low_water[c] = std::min(sums->low_water[c], all.position[i][2]);
+      } else {
+        sums->top_wall[c] = std::max(sums->top_wall[c], all.position[i][2]);
+      }
+    }
+  }
+  const std::int64_t sent = reduce_bed_columns<3>(*world, d, mine);
+  EXPECT_EQ(world->size() == 1, world->sum(sent) == 0);
+  std::size_t checked = 0, wrong = 0;
+  for (std::size_t i : own) {
+    const int ci = static_cast<int>(grid.column(all.position[i]) % static_cast<std::size_t>(grid.nx));
+    const int cj = static_cast<int>(grid.column(all.position[i]) / static_cast<std::size_t>(grid.nx));
+    for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 1); ++j)
+      for (int k = std::max(0, ci - 1); k <= std::min(grid.nx - 1, ci + 1); ++k) {
+        const std::size_t c =
+            static_cast<std::size_t>(j) * static_cast<std::size_t>(grid.nx) + static_cast<std::size_t>(k);
+        ++checked;
+        wrong += mine.volume[c] != whole.volume[c] || mine.low_water[c] != whole.low_water[c] ||
+                 mine.top_wall[c] != whole.top_wall[c];
+      }
+  }
+  EXPECT_EQ(wrong, 0u) << "of " << checked << " columns read by rank " << world->rank();
+  EXPECT_GT(world->sum(static_cast<std::int64_t>(checked)), 10000);
+}
+
+TEST(MpiParallelDomain, BedColumnsAddUpToTheWholeRunsWhereTheyAreRead) {
+  const ParticleArrays<3> all = global_particles(16000);
+  ParticleArrays<3> p = case_on_rank0(all);
+  ParallelDomain<3> domain(*world, grid(2));
+  domain.distribute(p);
+  check_bed_columns(domain.decomposition(), all);
+  // Slabs along z: each column's particles on every rank.
+  Decomposition<3> slabs{grid(2), {}};
+  const int nz = slabs.shape.dims[2];
+  for (int r = 0; r < world->size(); ++r) {
+    const int lo = nz * r / world->size(), hi = nz * (r + 1) / world->size();
+    slabs.boxes.push_back(CellBox<3>{{0, 0, lo}, {slabs.shape.dims[0], slabs.shape.dims[1], hi}});
+  }
+  check_bed_columns(slabs, all);
 }
 
 }  // namespace

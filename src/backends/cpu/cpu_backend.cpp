@@ -41,6 +41,7 @@ template <int D>
 void CpuBackend<D>::sort(const CellGridShape<D>& shape) {
   const std::size_t count = particles_.size();
   const std::int64_t n = static_cast<std::int64_t>(count);
+  sort_shape_ = shape;
   // The order and the sort's scratch live in two derived fields (4 B per
   // particle at least each), rewritten by compute_rates after every sort:
   // the displacements left in sound_speed by the last integration have been
@@ -166,6 +167,16 @@ void CpuBackend<D>::extrapolate_walls(const PhysicsParams<D>& params) {
     walls.mass_factor.assign(p.size(), 1);
     walls.continuity_shift.assign(p.size(), Vec<D>::zero());
   }
+  const bool parallel = parallel_ && halo_.size() == p.size();
+  if (parallel_ && !parallel) throw std::logic_error("extrapolate_walls before a parallel sort");
+  if (parallel) {
+    // A halo copy of a moving wall has the normal this rank last turned for
+    // it (if ever): turn it with its body now, as its owner did in
+    // move_boundaries.
+#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
+    for (std::int64_t i = 0; i < n; ++i)
+      if (halo_[i] != 0 && p.kind[i] == ParticleKind::MovingBound) turn_wall_normal(static_cast<std::size_t>(i));
+  }
   const WallInput<D> in{p.position.data(), p.velocity.data(), p.density.data(), p.kind.data(),
                         p.id.data(), walls.normal_by_id.data(),
                         static_cast<std::uint32_t>(walls.normal_by_id.size())};
@@ -193,15 +204,20 @@ void CpuBackend<D>::extrapolate_walls(const PhysicsParams<D>& params) {
 
 template <int D>
 RateSummary CpuBackend<D>::compute_rates(const PhysicsParams<D>& params) {
-  if (parallel_ && (params.walls.model == BoundaryModel::Mdbc || params.bed_friction.manning > 0))
-    throw std::logic_error("parallel runs do not take mDBC walls or bed friction yet");
   if (params.walls.model == BoundaryModel::Mdbc) extrapolate_walls(params);
   RateSummary s = params.pair_precision == PairPrecision::Mixed ? rates_in<float>(params) : rates_in<Real>(params);
   if (params.bed_friction.manning > 0) {
+    // A column's particles may lie on other ranks too: their sums come
+    // through the solver's reduction.
+    if (parallel_ && !bed_reduction_)
+      throw std::logic_error("bed friction in a parallel run without its column reduction");
     // The friction slows particles: their acceleration may grow or shrink,
     // so the force limit is taken again from the largest one it left.
-    const Real max_acc = particles_.visit_derived(
-        [&](auto& d) { return add_bed_friction(particles_, d, grid_.shape, params); });
+    const std::uint8_t* halo = parallel_ ? halo_.data() : nullptr;
+    const BedColumnReduction<D> none;
+    const Real max_acc = particles_.visit_derived([&](auto& d) {
+      return add_bed_friction(particles_, d, sort_shape_, params, halo, parallel_ ? bed_reduction_ : none);
+    });
     if (max_acc > s.max_acceleration) {
       s.max_acceleration = max_acc;
       s.min_force_dt = std::min(s.min_force_dt, force_time_step(params.h, max_acc));
@@ -217,11 +233,16 @@ void CpuBackend<D>::compute_shifting(const PhysicsParams<D>& params, Real dt) {
   shift_.resize(p.size());
   const ShiftingInput<D> in{p.position.data(), p.velocity.data(), p.density.data(), p.kind.data(),
                             p.walls.mass_factor.empty() ? nullptr : p.walls.mass_factor.data()};
+  // In a parallel run (halos still attached) the own particles only: a
+  // halo copy's neighbours may lie beyond the halo, and drop_halos drops it.
+  const std::uint8_t* halo = parallel_ ? halo_.data() : nullptr;
+  if (halo && halo_.size() != p.size()) throw std::logic_error("compute_shifting before a parallel sort");
   const auto run = [&](const auto& kernel) {
 #pragma omp parallel for schedule(dynamic, 512) if (n >= kMinParallelSize)
     for (std::int64_t i = 0; i < n; ++i)
-      shift_[i] = particle_shift(in, grid_.shape, grid_.begin.data(), params, kernel,
-                                 static_cast<std::uint32_t>(i), dt);
+      shift_[i] = halo && halo[i] ? Vec<D>::zero()
+                                  : particle_shift(in, grid_.shape, grid_.begin.data(), params, kernel,
+                                                   static_cast<std::uint32_t>(i), dt);
   };
   if (params.kernel == KernelType::CubicSpline)
     run(CubicSpline<D, Real>::make(params.h));
@@ -300,6 +321,8 @@ void CpuBackend<D>::move_boundaries(const std::vector<BodyMotionState>& bodies,
                                     const std::vector<int>& slot_of_mk, Real plane_y) {
   ParticleArrays<D>& p = particles_;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
+  bodies_ = bodies;  // for the normals of halo copies (turn_wall_normal)
+  slot_of_mk_ = slot_of_mk;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
   for (std::int64_t i = 0; i < n; ++i) {
     if (p.kind[i] != ParticleKind::MovingBound) continue;
@@ -319,11 +342,20 @@ void CpuBackend<D>::move_boundaries(const std::vector<BodyMotionState>& bodies,
       p.position[i] = Vec<2>{{x[0], x[2]}};
       p.velocity[i] = Vec<2>{{v[0], v[2]}};
     }
-    // mDBC: the wall's normal turns with its body.
-    const std::uint32_t id = p.id[i];
-    if (id < p.walls.normal_by_id.size())
-      p.walls.normal_by_id[id] = turned_normal(b.transform, p.walls.reference_normal_by_id[id]);
+    turn_wall_normal(static_cast<std::size_t>(i));
   }
+}
+
+template <int D>
+void CpuBackend<D>::turn_wall_normal(std::size_t i) {
+  ParticleArrays<D>& p = particles_;
+  const std::uint16_t mk = p.mk[i];
+  const int slot = mk < slot_of_mk_.size() ? slot_of_mk_[mk] : -1;
+  const std::uint32_t id = p.id[i];
+  if (slot < 0 || id >= p.walls.normal_by_id.size()) return;
+  // mDBC: the wall's normal turns with its body.
+  p.walls.normal_by_id[id] = turned_normal(bodies_[static_cast<std::size_t>(slot)].transform,
+                                           p.walls.reference_normal_by_id[id]);
 }
 
 template <int D>
@@ -403,6 +435,12 @@ void CpuBackend<D>::drop_halos() {
     compact(d.pressure_term);
     compact(d.rate);
   });
+  // What compute_rates and compute_shifting left per particle: the mDBC
+  // wall fields, and the shifts that apply_shifting adds after the
+  // integration (when compute_shifting ran before the drop).
+  compact(particles_.walls.mass_factor);
+  compact(particles_.walls.continuity_shift);
+  compact(shift_);
   if (kept != n - static_cast<std::size_t>(std::count(halo_.begin(), halo_.end(), std::uint8_t{1})))
     throw std::logic_error("drop_halos: fields of different sizes");
   halo_.assign(kept, 0);

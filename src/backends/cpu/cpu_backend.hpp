@@ -4,6 +4,7 @@
 // thread's terms reach a particle in which order; min/max reductions only).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "backends/backend.hpp"
@@ -53,6 +54,7 @@ class CpuBackend final : public Backend<D> {
   void remove(const std::vector<std::uint32_t>& index) override;
   void set_parallel_cells(const OwnedCells<D>* owned) override;
   void drop_halos() override;
+  void set_bed_column_reduction(BedColumnReduction<D> reduce) override { bed_reduction_ = std::move(reduce); }
 
   const CellGrid<D>& grid() const { return grid_; }
   CpuForceLoop force_loop() const { return force_loop_; }
@@ -63,17 +65,24 @@ class CpuBackend final : public Backend<D> {
   RateSummary rates_in(const PhysicsParams<D>& params);  // pair terms in T
   /// mDBC: the walls' state from their ghost nodes (backends/wall_extrapolation.hpp).
   void extrapolate_walls(const PhysicsParams<D>& params);
+  /// mDBC: the normal of moving wall particle i turned with its body as of
+  /// the last move_boundaries (none without a body or a normal).
+  void turn_wall_normal(std::size_t i);
 
   ParticleArrays<D> particles_;
   CellGrid<D> grid_;
   FastRatesScratch<D> fast_;
   std::vector<Vec<D>> shift_;  // compute_shifting's displacements, per particle
   CpuForceLoop force_loop_ = default_cpu_force_loop();
+  CellGridShape<D> sort_shape_{};  // the last sort's whole grid (not cut to the occupied cells): bed columns
+  std::vector<BodyMotionState> bodies_;  // the last move_boundaries'
+  std::vector<int> slot_of_mk_;
   // Parallel runs: own cells, and per particle (after a sort) 1 for a halo copy.
   bool parallel_ = false;
   OwnedCells<D> owned_{};
   std::vector<std::uint8_t> halo_;
   CpuForceLoop serial_loop_ = force_loop_;  // the loop outside parallel runs
+  BedColumnReduction<D> bed_reduction_;  // parallel runs with bed friction
 };
 
 extern template class CpuBackend<2>;
