@@ -226,13 +226,14 @@ if(DAMSPH_BUILD_TESTS)
     # The same with mDBC walls, shifting and bed friction, whose passes reach
     # beyond the force loop's neighbours (wider halos, halos kept for the
     # shift, a reduction of the water columns): Martin & Moyce's collapse
-    # (N = 20: 1,555 particles, symplectic, no-slip walls, shifting of every
-    # particle with the free-surface treatment) and SPHERIC test 2 (dp 0.0667:
-    # 15,198 particles, Verlet, free-slip walls, shifting away from them).
+    # with a turning paddle (tests/mpi/mpi-mdbc-paddle-2d.xml: 1,579
+    # particles, symplectic, no-slip walls, shifting of every particle with
+    # the free-surface treatment) and SPHERIC test 2 (dp 0.0667: 15,198
+    # particles, Verlet, free-slip walls, shifting away from them).
     add_test(NAME Mpi.Run.MdbcShiftBed2D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
-             $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/validation/cases/martin-moyce-n2-1.xml
-             0.0028575 0.1 ${CMAKE_BINARY_DIR}/mpi-run-physics-2d
-             Boundary=2 SlipMode=2 Shifting=3 ShiftTFS=1.5 BedFrictionManning=0.0093 TimeOut=0.005)
+             $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/mpi/mpi-mdbc-paddle-2d.xml
+             0.0028575 0.12 ${CMAKE_BINARY_DIR}/mpi-run-physics-2d
+             Boundary=2 SlipMode=2 Shifting=3 ShiftTFS=1.5 BedFrictionManning=0.0093)
     add_test(NAME Mpi.Run.MdbcShiftBed3D COMMAND bash ${CMAKE_SOURCE_DIR}/tests/mpi/parallel_run_test.sh
              $<TARGET_FILE:damsph> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR}/validation/cases/spheric-test2.xml
              0.0667 0.1 ${CMAKE_BINARY_DIR}/mpi-run-physics-3d
