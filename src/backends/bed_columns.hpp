@@ -8,12 +8,12 @@
 // column's particles may lie on several ranks: each rank sums its own
 // particles (not its halo copies) and the solver combines the ranks' sums
 // (a BedColumnReduction, parallel/bed_column_reduction.hpp: the backend
-// knows no MPI). For that to give one
-// process's bits whatever the decomposition, the volume is summed in fixed
-// point, int64 in units of 2^-40 of a particle's rest volume m / rho0,
-// which is exact in any order (a column holds up to 2^23 / (rho0 / rho)
-// particles, about 6 million at RhopOutMin 700, before it could overflow);
-// the lowest and highest heights are order-free already.
+// knows no MPI). For that to give one process's bits whatever the
+// decomposition, the volume is summed in fixed point, int64 in units of
+// 2^-40 of a particle's rest volume m / rho0, which is exact in any order;
+// the lowest and highest heights are order-free already. The depth adds up
+// to 9 columns, 2^23 rest volumes at most: the sum could overflow only with
+// some 650,000 particles in a column (at RhopOutMin 700).
 #pragma once
 
 #include <algorithm>

@@ -9,7 +9,8 @@
 // of a particle in the cells within `reach` of its cell. So the particles a
 // rank s needs are those of the cells within `reach` cells of s's box: the
 // gather loop of s then visits, for each of its particles, the same
-// neighbours as one process would. (mDBC runs reach farther for the fluid: halo_reach.hpp.)
+// neighbours as one process would. (mDBC runs reach farther for the fluid:
+// halo_reach.hpp.)
 #pragma once
 
 #include <cstdint>
