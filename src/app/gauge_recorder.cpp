@@ -47,7 +47,11 @@ GaugeRecorder::GaugeRecorder(const RunDirectory& dir, const std::vector<GaugeSpe
 
 template <int D>
 FluidSample fluid_sample(Simulation<D>& sim) {
-  const ParticleArrays<D>& p = sim.particles();  // synchronised to the host here only
+  return fluid_sample(sim, sim.particles());  // synchronised to the host here only
+}
+
+template <int D>
+FluidSample fluid_sample(Simulation<D>& sim, const ParticleArrays<D>& p) {
   const SolverSettings& s = sim.settings();
   FluidSample sample;
   sample.dimension = D;
@@ -70,13 +74,15 @@ FluidSample fluid_sample(Simulation<D>& sim) {
 
 template <int D>
 void GaugeRecorder::record(Simulation<D>& sim, const std::vector<std::size_t>& due) {
-  const FluidSample sample = fluid_sample(sim);
+  const FluidSample sample = fluid_sample(sim, sim.gauge_particles());
   const FluidProbe probe(sample);
   for (const std::size_t g : due) files_[g]->row(gauge_row(gauges_[g], probe));
 }
 
 template FluidSample fluid_sample<2>(Simulation<2>&);
 template FluidSample fluid_sample<3>(Simulation<3>&);
+template FluidSample fluid_sample<2>(Simulation<2>&, const ParticleArrays<2>&);
+template FluidSample fluid_sample<3>(Simulation<3>&, const ParticleArrays<3>&);
 template void GaugeRecorder::record<2>(Simulation<2>&, const std::vector<std::size_t>&);
 template void GaugeRecorder::record<3>(Simulation<3>&, const std::vector<std::size_t>&);
 

@@ -36,6 +36,9 @@ class GaugeRecorder {
 /// plane). Reads the particles on the host.
 template <int D>
 FluidSample fluid_sample(Simulation<D>& sim);
+/// The same from a set of the run's particles (Simulation::gauge_particles).
+template <int D>
+FluidSample fluid_sample(Simulation<D>& sim, const ParticleArrays<D>& particles);
 
 /// Keeps the header and the rows of a CSV whose first column (a time) is at
 /// most `time`; rewrites the file atomically. A missing file is left missing.

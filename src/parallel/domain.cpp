@@ -133,11 +133,15 @@ void ParallelDomain<D>::detach_halos(ParticleArrays<D>& p) const {
 }
 
 template <int D>
-ParticleArrays<D> ParallelDomain<D>::gather(ParticleArrays<D>& p) const {
+ParticleArrays<D> ParallelDomain<D>::gather(ParticleArrays<D>& p, const std::vector<std::uint32_t>* chosen) const {
   // Each rank packs its own particles in id order (the sorts run on every
   // rank at once); rank 0 merges the runs, so its serial work is one pass.
   std::vector<std::uint32_t> mine(own_);
-  std::iota(mine.begin(), mine.end(), 0u);
+  if (chosen) {
+    mine = *chosen;
+  } else {
+    std::iota(mine.begin(), mine.end(), 0u);
+  }
   std::sort(mine.begin(), mine.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
   const auto all = mpi_.gather(pack_particles<D>(p, mine));
   ParticleArrays<D> out = unpack_particles_merged_by_id<D>(all, p.derived_in_float);

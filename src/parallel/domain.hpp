@@ -52,7 +52,8 @@ class ParallelDomain {
   void detach_halos(ParticleArrays<D>& p) const;
   /// Rank 0 gets every rank's own particles, ordered by id (the order does
   /// not depend on the number of ranks); the others get empty arrays.
-  ParticleArrays<D> gather(ParticleArrays<D>& p) const;
+  /// With `chosen` (indices of own particles, any order): those only.
+  ParticleArrays<D> gather(ParticleArrays<D>& p, const std::vector<std::uint32_t>* chosen = nullptr) const;
 
   std::size_t own() const { return own_; }
   const Decomposition<D>& decomposition() const { return decomposition_; }

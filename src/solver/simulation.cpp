@@ -12,6 +12,7 @@
 #include "backends/cuda/cuda_backend.hpp"
 #include "parallel/bed_column_reduction.hpp"
 #include "physics/time_step.hpp"
+#include "solver/gauge_reach.hpp"
 #include "solver/motion_timeline.hpp"
 #include "solver/physics_setup.hpp"
 #include "solver/point_conversion.hpp"
@@ -138,10 +139,34 @@ void Simulation<D>::record_gauges(RunObserver<D>& observer) {
   }
   if (due.empty()) return;
   if (parallel_) {
-    particles();  // collective: the whole run on rank 0
+    // Collective: rank 0 gets the fluid within the due gauges' reach, not
+    // the whole run (solver/gauge_reach.hpp).
+    std::vector<GaugeBox> boxes;
+    for (std::size_t g : due) boxes.push_back(gauge_reach(settings_.gauges[g], settings_.h));
+    backend_->sync_to_host();
+    ParticleArrays<D>& p = backend_->host_particles();
+    std::vector<std::uint32_t> chosen;
+    const bool mirror = D == 3 && settings_.symmetry;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != ParticleKind::Fluid) continue;
+      const Point3 x = to_point3<D>(p.position[i], settings_.plane_y);
+      if (std::any_of(boxes.begin(), boxes.end(),
+                      [&](const GaugeBox& b) { return in_gauge_reach(b, x, D == 2, mirror); }))
+        chosen.push_back(static_cast<std::uint32_t>(i));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    gauge_gathered_ = parallel_->gather(p, &chosen);
+    exchange_.gather_seconds += seconds_since(t0);
+    exchange_.gathers += 1;
     if (parallel_->mpi().rank() != 0) return;
   }
   observer.on_gauges(*this, due);
+  gauge_gathered_ = ParticleArrays<D>{};
+}
+
+template <int D>
+const ParticleArrays<D>& Simulation<D>::gauge_particles() {
+  return parallel_ ? gauge_gathered_ : particles();
 }
 
 template <int D>

@@ -135,6 +135,11 @@ class Simulation {
   const SolverCounters& counters() const { return counters_; }
   /// Host view of the particles (synchronised from the backend).
   const ParticleArrays<D>& particles();
+  /// In RunObserver::on_gauges: the particles the due gauges read. In one
+  /// process the whole run (particles()); in a parallel run, on rank 0,
+  /// only the fluid within the due gauges' reach (solver/gauge_reach.hpp),
+  /// in id order, which the gauges read as the whole run.
+  const ParticleArrays<D>& gauge_particles();
   /// Pressure (Pa) at a density (kg/m3): the run's equation of state (the
   /// particles keep no pressure; outputs compute it from the density).
   Real pressure(Real density) const { return physics_.eos.pressure(density); }
@@ -195,6 +200,7 @@ class Simulation {
   // Parallel runs.
   std::unique_ptr<ParallelDomain<D>> parallel_;
   ParticleArrays<D> gathered_;   // rank 0: the whole run's particles at the last output
+  ParticleArrays<D> gauge_gathered_;  // rank 0, during on_gauges: the fluid the gauges read
   bool gathered_valid_ = false;
   std::int64_t global_pending_ = 0;  // exclusions of the last step, all ranks
   std::size_t total_size_ = 0;
