@@ -365,7 +365,7 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   if (sim->parallel()) {
     const auto& x = sim->exchange_stats();  // rank 0's
     log.line(fmt::format("parallel run, rank 0: exchanges (migration, balance, halos) {:.2f} s, {:.1f} % of "
-                         "the wall; {} gathers of the whole run for outputs and gauges {:.2f} s, {:.1f} %",
+                         "the wall; {} gathers to rank 0 (outputs: the whole run; gauges: the water near them) {:.2f} s, {:.1f} %",
                          x.seconds, 100 * x.seconds / std::max(wall, 1e-9), x.gathers, x.gather_seconds,
                          100 * x.gather_seconds / std::max(wall, 1e-9)));
   }
