@@ -286,6 +286,21 @@ TEST(ParallelHalo, MigrationHandsOverExactlyTheParticlesThatLeftTheBox) {
   EXPECT_GT(moved, 10u);
 }
 
+// Particle i of b carried into particle k of a: every carried field equal.
+template <int D>
+void expect_same_particle(const ParticleArrays<D>& a, std::size_t k, const ParticleArrays<D>& b, std::size_t i) {
+  EXPECT_EQ(a.id[k], b.id[i]);
+  EXPECT_EQ(a.mk[k], b.mk[i]);
+  EXPECT_EQ(a.kind[k], b.kind[i]);
+  EXPECT_EQ(a.density[k], b.density[i]);
+  EXPECT_EQ(a.density_old[k], b.density_old[i]);
+  for (int c = 0; c < D; ++c) {
+    EXPECT_EQ(a.position[k][c], b.position[i][c]);
+    EXPECT_EQ(a.velocity[k][c], b.velocity[i][c]);
+    EXPECT_EQ(a.velocity_old[k][c], b.velocity_old[i][c]);
+  }
+}
+
 TEST(ParallelPacking, ChosenParticlesRoundTripWithTheirWholeState) {
   // 3D: position, velocity, velocity_old (3 x 24 B), density, density_old
   // (2 x 8 B), id 4, mk 2, kind 1 = 95 B (docs/parallel.md).
@@ -309,19 +324,7 @@ TEST(ParallelPacking, ChosenParticlesRoundTripWithTheirWholeState) {
   unpack_particles<3>(q, pack_particles<3>(p, {4, 1}));
   ASSERT_EQ(q.size(), 3u);
   EXPECT_EQ(q.id[0], 7u);  // what was there stays first
-  for (std::size_t k = 1; k < 3; ++k) {
-    const std::uint32_t i = k == 1 ? 4 : 1;
-    EXPECT_EQ(q.id[k], p.id[i]);
-    EXPECT_EQ(q.mk[k], p.mk[i]);
-    EXPECT_EQ(q.kind[k], p.kind[i]);
-    EXPECT_EQ(q.density[k], p.density[i]);
-    EXPECT_EQ(q.density_old[k], p.density_old[i]);
-    for (int a = 0; a < 3; ++a) {
-      EXPECT_EQ(q.position[k][a], p.position[i][a]);
-      EXPECT_EQ(q.velocity[k][a], p.velocity[i][a]);
-      EXPECT_EQ(q.velocity_old[k][a], p.velocity_old[i][a]);
-    }
-  }
+  for (std::size_t k = 1; k < 3; ++k) expect_same_particle(q, k, p, k == 1 ? 4 : 1);
   EXPECT_EQ(q.derived_float.rate.size(), 3u);  // derived fields follow the size
   EXPECT_THROW(unpack_particles<3>(q, std::vector<std::byte>(94)), std::invalid_argument);
 }
@@ -361,17 +364,8 @@ TEST(ParallelPacking, RunsInIdOrderMergeIntoTheWholeSetInIdOrder) {
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
   for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = order[k];
-    ASSERT_EQ(merged.id[k], all.id[i]) << k;
-    EXPECT_EQ(merged.mk[k], all.mk[i]);
-    EXPECT_EQ(merged.kind[k], all.kind[i]);
-    EXPECT_EQ(merged.density[k], all.density[i]);
-    EXPECT_EQ(merged.density_old[k], all.density_old[i]);
-    for (int a = 0; a < 2; ++a) {
-      EXPECT_EQ(merged.position[k][a], all.position[i][a]);
-      EXPECT_EQ(merged.velocity[k][a], all.velocity[i][a]);
-      EXPECT_EQ(merged.velocity_old[k][a], all.velocity_old[i][a]);
-    }
+    ASSERT_EQ(merged.id[k], all.id[order[k]]) << k;
+    expect_same_particle(merged, k, all, order[k]);
   }
   EXPECT_EQ(merged.derived_float.rate.size(), n);
   EXPECT_EQ(unpack_particles_merged_by_id<2>({}, true).size(), 0u);

@@ -238,13 +238,18 @@ struct RunStart {
   SolverSettings settings;
 };
 
+/// Every field, for both directions (ok is read before it is tested).
+template <class A, class S>
+void start_fields(A& a, S& start) {
+  static_assert(std::is_trivially_copyable_v<SolverCounters>);
+  a(start.ok);
+  if (start.ok) a(start.dp), a(start.tmax), a(start.backend), a(start.precision), a(start.counters), a(start.settings);
+}
+
 /// Rank 0 (collective).
 void send_start(const MpiContext& mpi, const RunStart& start) {
-  static_assert(std::is_trivially_copyable_v<SolverCounters>);
   ByteWriter out;
-  out(start.ok);
-  if (start.ok) out(start.dp), out(start.tmax), out(start.backend), out(start.precision), out(start.counters),
-      out(start.settings);
+  start_fields(out, start);
   mpi.broadcast(out.bytes());
 }
 
@@ -254,9 +259,7 @@ RunStart receive_start(const MpiContext& mpi) {
   mpi.broadcast(bytes);
   RunStart start;
   ByteReader in(bytes);
-  in(start.ok);
-  if (start.ok) in(start.dp), in(start.tmax), in(start.backend), in(start.precision), in(start.counters),
-      in(start.settings);
+  start_fields(in, start);
   return start;
 }
 

@@ -39,6 +39,10 @@ void check(int rc, const char* call) {
   throw std::runtime_error(fmt::format("{} failed: {}", call, std::string(text, static_cast<std::size_t>(length))));
 }
 
+// The largest piece of one message of gather and broadcast: well under
+// MPI's int count of bytes.
+constexpr std::size_t kPiece = std::size_t{1} << 30;
+
 int as_count(std::size_t n, const char* what) {
   if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw std::runtime_error(fmt::format("{}: {} bytes in one message, more than MPI's int count allows", what, n));
@@ -181,7 +185,6 @@ std::vector<std::vector<std::byte>> MpiContext::gather(const std::vector<std::by
     // Rank by rank, in pieces of at most 1 GiB: the whole run's particles
     // on rank 0 pass MPI's int count (2 GiB) from about 22 M particles,
     // which one MPI_Gatherv could not take.
-    constexpr std::size_t piece = std::size_t{1} << 30;
     const std::uint64_t size = mine.size();
     std::vector<std::uint64_t> sizes(static_cast<std::size_t>(size_));
     check(MPI_Gather(&size, 1, MPI_UINT64_T, sizes.data(), 1, MPI_UINT64_T, 0, MPI_COMM_WORLD),
@@ -193,14 +196,14 @@ std::vector<std::vector<std::byte>> MpiContext::gather(const std::vector<std::by
       for (int r = 1; r < size_; ++r) {
         std::vector<std::byte>& bytes = out[static_cast<std::size_t>(r)];
         bytes.resize(static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]));
-        for (std::size_t at = 0; at < bytes.size(); at += piece)
-          check(MPI_Recv(bytes.data() + at, static_cast<int>(std::min(piece, bytes.size() - at)), MPI_BYTE, r, 0,
+        for (std::size_t at = 0; at < bytes.size(); at += kPiece)
+          check(MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, bytes.size() - at)), MPI_BYTE, r, 0,
                          MPI_COMM_WORLD, MPI_STATUS_IGNORE),
                 "MPI_Recv (gather)");
       }
     } else {
-      for (std::size_t at = 0; at < mine.size(); at += piece)
-        check(MPI_Send(mine.data() + at, static_cast<int>(std::min(piece, mine.size() - at)), MPI_BYTE, 0, 0,
+      for (std::size_t at = 0; at < mine.size(); at += kPiece)
+        check(MPI_Send(mine.data() + at, static_cast<int>(std::min(kPiece, mine.size() - at)), MPI_BYTE, 0, 0,
                        MPI_COMM_WORLD),
               "MPI_Send (gather)");
     }
@@ -216,9 +219,8 @@ void MpiContext::broadcast(std::vector<std::byte>& bytes) const {
     std::uint64_t size = bytes.size();
     check(MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast (size)");
     bytes.resize(static_cast<std::size_t>(size));
-    constexpr std::size_t piece = std::size_t{1} << 30;
-    for (std::size_t at = 0; at < bytes.size(); at += piece) {
-      const std::size_t n = std::min(piece, bytes.size() - at);
+    for (std::size_t at = 0; at < bytes.size(); at += kPiece) {
+      const std::size_t n = std::min(kPiece, bytes.size() - at);
       check(MPI_Bcast(bytes.data() + at, static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD), "MPI_Bcast");
     }
   }

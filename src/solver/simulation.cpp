@@ -154,14 +154,20 @@ void Simulation<D>::record_gauges(RunObserver<D>& observer) {
                       [&](const GaugeBox& b) { return in_gauge_reach(b, x, D == 2, mirror); }))
         chosen.push_back(static_cast<std::uint32_t>(i));
     }
-    const auto t0 = std::chrono::steady_clock::now();
-    gauge_gathered_ = parallel_->gather(p, &chosen);
-    exchange_.gather_seconds += seconds_since(t0);
-    exchange_.gathers += 1;
+    gauge_gathered_ = timed_gather(&chosen);
     if (parallel_->mpi().rank() != 0) return;
   }
   observer.on_gauges(*this, due);
   gauge_gathered_ = ParticleArrays<D>{};
+}
+
+template <int D>
+ParticleArrays<D> Simulation<D>::timed_gather(const std::vector<std::uint32_t>* chosen) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ParticleArrays<D> out = parallel_->gather(backend_->host_particles(), chosen);
+  exchange_.gather_seconds += seconds_since(t0);
+  exchange_.gathers += 1;
+  return out;
 }
 
 template <int D>
@@ -437,11 +443,8 @@ const ParticleArrays<D>& Simulation<D>::particles() {
   backend_->sync_to_host();
   if (!parallel_) return backend_->host_particles();
   if (!gathered_valid_) {  // collective
-    const auto t0 = std::chrono::steady_clock::now();
-    gathered_ = parallel_->gather(backend_->host_particles());
+    gathered_ = timed_gather(nullptr);
     gathered_valid_ = true;
-    exchange_.gather_seconds += seconds_since(t0);
-    exchange_.gathers += 1;
   }
   return gathered_;
 }

@@ -211,6 +211,8 @@ class Simulation {
   HaloReach<D> halo_reach_{};      // cells, per axis, of the halos this run's passes need
   void prepare_parallel_passes();
   void share_out(RunObserver<D>& observer);
+  /// ParallelDomain::gather (the own particles, or those at `chosen`), timed.
+  ParticleArrays<D> timed_gather(const std::vector<std::uint32_t>* chosen);
   std::vector<ExcludedParticle> gathered_exclusions() const;
 };
 
