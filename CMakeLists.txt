@@ -17,6 +17,17 @@ option(DAMSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 find_package(OpenMP REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(fmt REQUIRED)
+# MPI (Debian: libopenmpi-dev, openmpi-bin): one run over several processes
+# (src/parallel, docs/parallel.md). Without it damsph builds and runs in one
+# process, and src/parallel/mpi_context.cpp is a world of one rank. With it,
+# the MPI build of HDF5 (Debian: libhdf5-openmpi-dev) is preferred, so that
+# the ranks of a parallel run write each snapshot and checkpoint together
+# (src/parallel/collective_output.cpp); serial files are written the same way
+# by either build.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 CONFIG QUIET)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
@@ -127,13 +138,15 @@ target_include_directories(damsph_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BI
   ${HDF5_INCLUDE_DIRS})
 target_link_libraries(damsph_core PUBLIC damsph_options OpenMP::OpenMP_CXX pugixml::pugixml
   fmt::fmt ${HDF5_C_LIBRARIES} Threads::Threads)
-# MPI (Debian: libopenmpi-dev, openmpi-bin): one run over several processes
-# (src/parallel, docs/parallel.md). Without it damsph builds and runs in one
-# process, and src/parallel/mpi_context.cpp is a world of one rank.
-find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   target_link_libraries(damsph_core PUBLIC MPI::MPI_CXX)
   target_compile_definitions(damsph_core PUBLIC DAMSPH_HAVE_MPI=1)
+  if(HDF5_IS_PARALLEL)
+    target_compile_definitions(damsph_core PUBLIC DAMSPH_PARALLEL_HDF5=1)
+  else()
+    message(STATUS "damsph: HDF5 without MPI (Debian: libhdf5-openmpi-dev gives it): parallel runs "
+                   "gather their outputs to rank 0")
+  endif()
 else()
   message(STATUS "damsph: MPI not found (Debian: libopenmpi-dev): building without parallel runs")
 endif()

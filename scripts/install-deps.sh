@@ -10,7 +10,8 @@ packages=(build-essential cmake git pkg-config libomp-dev libpugixml-dev libcli1
           python3-vtk9  # VTK's own readers check the .vtp/.vtu files damsph writes (tests)
           libsimde-dev  # SIMDe: the tests run the AVX-512 row filters on CPUs without AVX-512
           libopencv-dev  # OpenCV 4.6: the laboratory image pipeline (src/lab)
-          openmpi-bin libopenmpi-dev)  # OpenMPI 4.1: runs over several processes (src/parallel)
+          openmpi-bin libopenmpi-dev  # OpenMPI 4.1: runs over several processes (src/parallel)
+          libhdf5-openmpi-dev)  # HDF5 over MPI-IO: the ranks write each output file together
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

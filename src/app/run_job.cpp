@@ -33,6 +33,7 @@
 #include "io/run_log.hpp"
 #include "io/xdmf.hpp"
 #include "parallel/byte_stream.hpp"
+#include "parallel/collective_output.hpp"
 #include "parallel/mpi_context.hpp"
 #include "parallel/settings_packing.hpp"
 #include "solver/physics_setup.hpp"
@@ -72,13 +73,35 @@ std::string settings_text(const SolverSettings& s, const CaseSpec& spec) {
   return text;
 }
 
+/// A parallel run's snapshot written by every rank together
+/// (parallel/collective_output.hpp), each its `own` particles; `path`,
+/// `parameters` and `unused` are rank 0's. Returns its particle count.
+template <int D>
+std::size_t write_snapshot_together(const Simulation<D>& sim, const ParticleArrays<D>& own,
+                                    const std::string& path, const std::string& case_name,
+                                    const KeyValues& parameters, const KeyValues& unused) {
+  return write_snapshot_collectively(mpi_world(), path, make_snapshot(sim, own, case_name), parameters, unused);
+}
+
+/// The checkpoint likewise: each rank's rows of the particle arrays; rank
+/// 0's scalars, `meta` and `whole` arrays (the outputs' times and counts).
+template <int D>
+void write_checkpoint_together(const Simulation<D>& sim, const ParticleArrays<D>& own, const std::string& path,
+                               const std::map<std::string, std::string>& meta, CheckpointData whole) {
+  CheckpointData rows = make_checkpoint(sim, own, meta);
+  whole.reals.swap(rows.reals);
+  whole.integers.swap(rows.integers);
+  whole.strings.swap(rows.strings);
+  write_checkpoint_collectively(mpi_world(), path, whole, rows);
+}
+
 template <int D>
 class FileObserver final : public RunObserver<D> {
  public:
   FileObserver(const RunDirectory& dir, RunLog& log, const std::string& case_name,
                const KeyValues& parameters, const KeyValues& unused,
                std::map<std::string, std::string> meta, Progress& progress, bool append,
-               const std::vector<GaugeSpec>& gauges, double resume_time)
+               const std::vector<GaugeSpec>& gauges, double resume_time, bool collective)
       : dir_(dir),
         log_(log),
         case_name_(case_name),
@@ -93,18 +116,24 @@ class FileObserver final : public RunObserver<D> {
                                    {"vy", "m/s"}, {"vz", "m/s"}, {"density", "kg/m3"},
                                    {"reason", ""}}, append ? CsvMode::Append : CsvMode::Create),
         gauges_(dir, gauges, append, resume_time),
-        started_(std::chrono::steady_clock::now()) {}
+        started_(std::chrono::steady_clock::now()),
+        collective_(collective) {}
 
   std::vector<XdmfEntry> entries;
   double particle_steps = 0;
   std::int64_t steps = 0;
+  double collective_seconds = 0;  // collective outputs: the seconds rank 0 spent in them
 
   /// Copies the state out (from the GPU for the CUDA backend) on this
   /// thread; the snapshot, the XDMF series and the checkpoint are then
   /// written, in that order and each atomically, on the writer thread while
   /// the simulation steps on. A write error is reported at the next output
   /// or at finish_writes().
+  /// In a parallel run with collective outputs every rank writes its share
+  /// of the snapshot and then of the checkpoint with the others (rank 0
+  /// writes the XDMF series between them); nothing is left in flight.
   void on_output(Simulation<D>& sim, std::int64_t index) override {
+    if (collective_) return output_together(sim, index);
     auto snap = std::make_shared<const SnapshotData>(make_snapshot(sim, case_name_));
     const std::string path = dir_.snapshot(static_cast<int>(index));
     entries.push_back({snap->header.time, relative(path), snap->size()});  // entry k is snapshot k
@@ -120,6 +149,11 @@ class FileObserver final : public RunObserver<D> {
   }
   /// Waits for the outputs in flight; rethrows the error of a failed write.
   void finish_writes() { writer_.wait(); }
+  /// The checkpoint of an interrupted run (collective in a parallel run).
+  void write_final_checkpoint(Simulation<D>& sim) {
+    if (!collective_) return write_checkpoint(dir_.checkpoint(), checkpoint(sim));
+    write_checkpoint_together(sim, sim.own_particles(), dir_.checkpoint(), meta_, output_arrays());
+  }
   void on_step(const StepReport& r) override {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     steps_.row({fmt::format("{}", r.step), fmt::format("{:.17g}", r.time), fmt::format("{:.17g}", r.dt),
@@ -157,11 +191,9 @@ class FileObserver final : public RunObserver<D> {
 
   CheckpointData checkpoint(Simulation<D>& sim) {
     CheckpointData d = make_checkpoint(sim, meta_);
-    CheckpointData::RealArray times{entries.size(), 1, {}};
-    for (const XdmfEntry& e : entries) times.values.push_back(e.time);
-    d.real_arrays["output_times"] = times;
-    auto& counts = d.integer_arrays["output_counts"];
-    for (const XdmfEntry& e : entries) counts.push_back(static_cast<long long>(e.count));
+    CheckpointData outputs = output_arrays();
+    d.real_arrays.merge(outputs.real_arrays);
+    d.integer_arrays.merge(outputs.integer_arrays);
     return d;
   }
   void restore_entries(const CheckpointData& d) {
@@ -174,6 +206,30 @@ class FileObserver final : public RunObserver<D> {
   }
 
  private:
+  /// The outputs' times and particle counts, for the checkpoint.
+  CheckpointData output_arrays() const {
+    CheckpointData d;
+    CheckpointData::RealArray times{entries.size(), 1, {}};
+    for (const XdmfEntry& e : entries) times.values.push_back(e.time);
+    d.real_arrays["output_times"] = times;
+    auto& counts = d.integer_arrays["output_counts"];
+    for (const XdmfEntry& e : entries) counts.push_back(static_cast<long long>(e.count));
+    return d;
+  }
+  void output_together(Simulation<D>& sim, std::int64_t index) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ParticleArrays<D> own = sim.own_particles();
+    const std::string path = dir_.snapshot(static_cast<int>(index));
+    const std::size_t count = write_snapshot_together(sim, own, path, case_name_, parameters_, unused_);
+    entries.push_back({sim.counters().time, relative(path), count});  // entry k is snapshot k
+    write_xdmf_series(dir_.series(), entries);
+    write_checkpoint_together(sim, own, dir_.checkpoint(), meta_, output_arrays());
+    collective_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress_.clear_line();
+    log_.line(fmt::format("snapshot {} at t = {:.6f} s, step {}, {} particles", index, sim.counters().time,
+                          sim.counters().step, count));
+  }
+
   std::string relative(const std::string& path) const {
     const std::string root = dir_.path() + "/";
     return path.rfind(root, 0) == 0 ? path.substr(root.size()) : path;
@@ -187,6 +243,7 @@ class FileObserver final : public RunObserver<D> {
   CsvWriter steps_, excluded_;
   GaugeRecorder gauges_;
   std::chrono::steady_clock::time_point started_;
+  bool collective_;
   BackgroundWriter writer_;  // last member: destroyed (waited for) first
 };
 
@@ -196,21 +253,42 @@ std::string sim_load_line(Simulation<D>& sim) {
   return load_balance(mpi_world().all_gather(static_cast<std::int64_t>(sim.size()))).describe();
 }
 
-/// The ranks other than 0 of a parallel run: rank 0 writes everything.
+/// The ranks other than 0 of a parallel run: rank 0 writes everything but
+/// the collective outputs' particles, of which each rank writes its own.
 template <int D>
 class SilentObserver final : public RunObserver<D> {
  public:
-  void on_output(Simulation<D>&, std::int64_t) override {}
+  explicit SilentObserver(bool collective) : collective_(collective) {}
+  void on_output(Simulation<D>& sim, std::int64_t) override {
+    if (!collective_) {
+      sim.particles();  // the gather: rank 0 writes the outputs
+      return;
+    }
+    const ParticleArrays<D> own = sim.own_particles();
+    write_snapshot_together(sim, own, "", "", {}, {});
+    write_checkpoint_together(sim, own, "", {}, {});
+  }
+  /// The checkpoint of an interrupted run: this rank's part.
+  void write_final_checkpoint(Simulation<D>& sim) {
+    if (collective_) {
+      write_checkpoint_together(sim, sim.own_particles(), "", {}, {});
+    } else {
+      sim.particles();  // the gather: rank 0 writes the checkpoint
+    }
+  }
   void on_step(const StepReport&) override {}
   void on_exclusions(const std::vector<ExcludedParticle>&) override {}
   bool should_stop() override { return g_stop_requested != 0; }
+
+ private:
+  bool collective_;
 };
 
 /// A rank other than 0: steps with the others; on an interrupt, takes
-/// part in the checkpoint's gather.
+/// part in writing the checkpoint.
 template <int D>
-int run_silent(Simulation<D>& sim, double time_max) {
-  SilentObserver<D> observer;
+int run_silent(Simulation<D>& sim, double time_max, bool collective) {
+  SilentObserver<D> observer(collective);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   RunOutcome outcome;
@@ -221,7 +299,7 @@ int run_silent(Simulation<D>& sim, double time_max) {
     return 3;
   }
   if (outcome == RunOutcome::Interrupted) {
-    sim.particles();  // rank 0 writes the checkpoint
+    observer.write_final_checkpoint(sim);
     return 130;
   }
   return 0;
@@ -234,6 +312,7 @@ struct RunStart {
   bool ok = false;  // false: rank 0 could not start the run (it said why)
   double dp = 0, tmax = 0;  // the options as the checkpoint of a resumed run has them
   std::string backend, precision;
+  bool collective_output = false;  // every rank writes its part of each output (else: gathered to rank 0)
   SolverCounters counters;  // a resumed run's
   SolverSettings settings;
 };
@@ -243,7 +322,9 @@ template <class A, class S>
 void start_fields(A& a, S& start) {
   static_assert(std::is_trivially_copyable_v<SolverCounters>);
   a(start.ok);
-  if (start.ok) a(start.dp), a(start.tmax), a(start.backend), a(start.precision), a(start.counters), a(start.settings);
+  if (start.ok)
+    a(start.dp), a(start.tmax), a(start.backend), a(start.precision), a(start.collective_output), a(start.counters),
+        a(start.settings);
 }
 
 /// Rank 0 (collective).
@@ -266,12 +347,13 @@ RunStart receive_start(const MpiContext& mpi) {
 /// A rank other than 0: starts with no particles (rank 0 hands them out in
 /// the Simulation's construction) and steps with the others.
 template <int D>
-int run_other_dimension(const RunOptions& o, const SolverSettings& settings, const SolverCounters& counters) {
+int run_other_dimension(const RunOptions& o, const SolverSettings& settings, const SolverCounters& counters,
+                        bool collective) {
   const MpiContext& mpi = mpi_world();
   Simulation<D> sim(settings, make_particle_arrays<D>(InitialParticles{}, settings), counters, o.backend,
                     ParallelRun{&mpi, o.rebalance});
   sim_load_line(sim);  // collective: rank 0's log line
-  return run_silent(sim, settings.time_max);
+  return run_silent(sim, settings.time_max, collective);
 }
 
 int run_other_rank(const RunOptions& options) {
@@ -282,8 +364,9 @@ int run_other_rank(const RunOptions& options) {
     RunOptions o = options;
     o.dp = start.dp, o.tmax = start.tmax, o.backend = start.backend, o.precision = start.precision;
     configure_threads(o.threads);
-    if (start.settings.dimension == 2) return run_other_dimension<2>(o, start.settings, start.counters);
-    return run_other_dimension<3>(o, start.settings, start.counters);
+    if (start.settings.dimension == 2)
+      return run_other_dimension<2>(o, start.settings, start.counters, start.collective_output);
+    return run_other_dimension<3>(o, start.settings, start.counters, start.collective_output);
   } catch (const std::exception& e) {
     // Rank 0 and the others wait in a collective: end them all.
     std::cerr << "damsph (rank " << mpi.rank() << "): error: " << e.what() << "\n";
@@ -296,7 +379,8 @@ template <int D>
 int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
                   const std::string& case_name, CaseSpec& spec,
                   InitialParticles& initial, const SolverSettings& settings,
-                  const CheckpointData* resume_from, std::map<std::string, std::string> meta) {
+                  const CheckpointData* resume_from, std::map<std::string, std::string> meta,
+                  bool collective) {
   KeyValues parameters = settings_as_key_values(settings);
   KeyValues unused;
   for (const Parameter& p : unused_parameters(spec)) unused.emplace_back(p.key, p.value);
@@ -320,15 +404,17 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   }
   if (mpi.active()) {
     log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the largest rank holds more than "
-                         "{:.0f} % over the mean; rank 0 read the case and writes the outputs",
-                         mpi.size(), omp_get_max_threads(), 100 * o.rebalance));
+                         "{:.0f} % over the mean; rank 0 read the case; {}",
+                         mpi.size(), omp_get_max_threads(), 100 * o.rebalance,
+                         collective ? "every rank writes its particles into each snapshot and checkpoint (parallel HDF5)"
+                                    : "rank 0 gathers the particles and writes the outputs"));
     log.line("decomposition: " + sim_load_line(*sim));  // collective, as in run_other_rank
   }
   const double t0 = sim->counters().time;
   const std::int64_t step0 = sim->counters().step;
   Progress progress(t0, settings.time_max, !o.quiet);
   FileObserver<D> observer(dir, log, case_name, parameters, unused, std::move(meta), progress,
-                           resume_from != nullptr, settings.gauges, t0);
+                           resume_from != nullptr, settings.gauges, t0, collective);
   if (resume_from) observer.restore_entries(*resume_from);
 
   std::signal(SIGINT, request_stop);
@@ -354,7 +440,7 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const SolverCounters& c = sim->counters();
   if (outcome == RunOutcome::Interrupted) {
-    write_checkpoint(dir.checkpoint(), observer.checkpoint(*sim));
+    observer.write_final_checkpoint(*sim);
     log.line(fmt::format("interrupted at t = {:.6f} s, step {}; continue with: damsph run --resume {}",
                          c.time, c.step, dir.path()));
     return 130;
@@ -368,9 +454,15 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
   if (sim->parallel()) {
     const auto& x = sim->exchange_stats();  // rank 0's
     log.line(fmt::format("parallel run, rank 0: exchanges (migration, balance, halos) {:.2f} s, {:.1f} % of "
-                         "the wall; {} gathers to rank 0 (outputs: the whole run; gauges: the water near them) {:.2f} s, {:.1f} %",
-                         x.seconds, 100 * x.seconds / std::max(wall, 1e-9), x.gathers, x.gather_seconds,
-                         100 * x.gather_seconds / std::max(wall, 1e-9)));
+                         "the wall; {} gathers to rank 0 ({}) {:.2f} s, {:.1f} %",
+                         x.seconds, 100 * x.seconds / std::max(wall, 1e-9), x.gathers,
+                         collective ? "gauges: the water near them" : "outputs: the whole run; gauges: the water near them",
+                         x.gather_seconds, 100 * x.gather_seconds / std::max(wall, 1e-9)));
+    if (collective)
+      log.line(fmt::format("parallel run, rank 0: {} snapshots and checkpoints written by every rank together "
+                           "{:.2f} s, {:.1f} % of the wall",
+                           observer.entries.size() - (resume_from ? resume_from->real_arrays.at("output_times").rows : 0),
+                           observer.collective_seconds, 100 * observer.collective_seconds / std::max(wall, 1e-9)));
   }
   log.line(fmt::format("outputs in {}: {} snapshots (snapshots/*.h5), ParaView: open {} "
                        "(Xdmf3 reader, 'Point Gaussian' representation); steps.csv, excluded.csv, run.log",
@@ -471,6 +563,9 @@ int run_job(const RunOptions& options) {
       // before the other ranks are started.
       std::string what, instead;
       if (o.backend != "cpu") what = "the " + o.backend + " backend", instead = "or with --backend cpu";
+      if (o.parallel_output == "collective" && !collective_output_built())
+        what = "--parallel-output collective in this build (its HDF5 is not the MPI one)",
+        instead = "or install libhdf5-openmpi-dev and rebuild, or use --parallel-output gather";
       if (!what.empty()) {
         std::cerr << "damsph: error: " << case_file << ": parallel runs (mpirun) do not take " << what
                   << " yet; run it without mpirun, " << instead << " (docs/parallel.md)\n";
@@ -524,18 +619,20 @@ int run_job(const RunOptions& options) {
     auto meta = options_meta(o, o.dp);
     meta["case_file"] = case_name;
     const CheckpointData* resume_from = o.resume ? &checkpoint : nullptr;
+    const bool collective = mpi.active() && o.parallel_output != "gather" && collective_output_built();
     if (mpi.active()) {
       RunStart start;
       start.ok = true;
       start.dp = o.dp, start.tmax = o.tmax, start.backend = o.backend, start.precision = o.precision;
+      start.collective_output = collective;
       if (resume_from) restore_counters(*resume_from, start.counters);
       start.settings = settings;
       agreed = true;
       send_start(mpi, start);
     }
     if (settings.dimension == 2)
-      return run_dimension<2>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta);
-    return run_dimension<3>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta);
+      return run_dimension<2>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta, collective);
+    return run_dimension<3>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta, collective);
   } catch (const CaseError& e) {
     std::cerr << e.what() << "\n";
     disagree();

@@ -112,7 +112,11 @@ double checkpoint_bytes_per_particle() {
 
 template <int D>
 SnapshotData make_snapshot(Simulation<D>& sim, const std::string& case_name) {
-  const ParticleArrays<D>& p = sim.particles();
+  return make_snapshot(sim, sim.particles(), case_name);
+}
+
+template <int D>
+SnapshotData make_snapshot(const Simulation<D>& sim, const ParticleArrays<D>& p, const std::string& case_name) {
   const double y = sim.settings().plane_y;
   SnapshotData s;
   s.header.time = sim.counters().time;
@@ -140,7 +144,12 @@ SnapshotData make_snapshot(Simulation<D>& sim, const std::string& case_name) {
 
 template <int D>
 CheckpointData make_checkpoint(Simulation<D>& sim, const std::map<std::string, std::string>& meta) {
-  const ParticleArrays<D>& p = sim.particles();
+  return make_checkpoint(sim, sim.particles(), meta);
+}
+
+template <int D>
+CheckpointData make_checkpoint(const Simulation<D>& sim, const ParticleArrays<D>& p,
+                               const std::map<std::string, std::string>& meta) {
   const SolverCounters& c = sim.counters();
   CheckpointData d;
   d.strings = meta;
@@ -217,6 +226,12 @@ void restore_checkpoint(const CheckpointData& d, ParticleArrays<D>& p, SolverCou
 
 template double checkpoint_bytes_per_particle<2>();
 template double checkpoint_bytes_per_particle<3>();
+template SnapshotData make_snapshot<2>(const Simulation<2>&, const ParticleArrays<2>&, const std::string&);
+template SnapshotData make_snapshot<3>(const Simulation<3>&, const ParticleArrays<3>&, const std::string&);
+template CheckpointData make_checkpoint<2>(const Simulation<2>&, const ParticleArrays<2>&,
+                                           const std::map<std::string, std::string>&);
+template CheckpointData make_checkpoint<3>(const Simulation<3>&, const ParticleArrays<3>&,
+                                           const std::map<std::string, std::string>&);
 template SnapshotData make_snapshot<2>(Simulation<2>&, const std::string&);
 template SnapshotData make_snapshot<3>(Simulation<3>&, const std::string&);
 template CheckpointData make_checkpoint<2>(Simulation<2>&, const std::map<std::string, std::string>&);

@@ -15,11 +15,20 @@ KeyValues settings_as_key_values(const SolverSettings& s);
 
 template <int D>
 SnapshotData make_snapshot(Simulation<D>& sim, const std::string& case_name);
+/// The same of the given particles (a parallel rank's own, for the
+/// collective outputs); the header is the run's.
+template <int D>
+SnapshotData make_snapshot(const Simulation<D>& sim, const ParticleArrays<D>& particles,
+                           const std::string& case_name);
 
 /// Exact solver state: arrays bit for bit and the counters. `meta` adds the
 /// run's options (strings) so a resume can rebuild the same settings.
 template <int D>
 CheckpointData make_checkpoint(Simulation<D>& sim, const std::map<std::string, std::string>& meta);
+/// The same of the given particles (a parallel rank's own).
+template <int D>
+CheckpointData make_checkpoint(const Simulation<D>& sim, const ParticleArrays<D>& particles,
+                               const std::map<std::string, std::string>& meta);
 
 /// What make_snapshot holds per particle, which is also what a snapshot file's
 /// datasets hold per particle (position, velocity, density, pressure, id,

@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
                       "Parallel runs (mpirun): recompute the decomposition when the largest rank's particles "
                       "exceed the mean by more than this fraction (default 0.10)")
       ->check(CLI::Range(0.0, 10.0));
+  run_cmd->add_option("--parallel-output", run.parallel_output,
+                      "Parallel runs (mpirun): how snapshots and checkpoints are written: collective (every "
+                      "rank writes its particles into the file, parallel HDF5), gather (rank 0 gathers and "
+                      "writes them) or auto (default: collective when damsph is built with parallel HDF5)")
+      ->check(CLI::IsMember({"auto", "collective", "gather"}));
 
   std::string info_dir;
   auto* info_cmd = app.add_subcommand("info", "Describe a run directory");

@@ -24,19 +24,29 @@ void check_names(const std::string& path, const Map& entries, bool names_dataset
   for (const auto& entry : entries) check_name(path, entry.first, names_dataset);
 }
 
-void write_arrays(Hdf5Group& root, const CheckpointData& data) {
+std::string real_text(const std::string& name) {
+  return "restart state '" + name + "' (units as the solver uses them)";
+}
+std::string integer_text(const std::string& name) { return "restart state '" + name + "'"; }
+
+void write_arrays(Hdf5Group& root, const CheckpointData& data, const CheckpointShape& unwritten) {
   Hdf5Group reals = root.create_group("real_arrays");
   for (const auto& [name, array] : data.real_arrays) {
-    reals.write_matrix(name, array.values.data(), array.rows, array.cols, "-",
-                       "restart state '" + name + "' (units as the solver uses them)");
+    reals.write_matrix(name, array.values.data(), array.rows, array.cols, "-", real_text(name));
+  }
+  for (const auto& [name, shape] : unwritten.real_arrays) {
+    reals.create_unwritten<double>(name, shape.first, shape.second, "-", real_text(name));
   }
   Hdf5Group integers = root.create_group("integer_arrays");
   for (const auto& [name, values] : data.integer_arrays) {
-    integers.write_vector(name, values, "-", "restart state '" + name + "'");
+    integers.write_vector(name, values, "-", integer_text(name));
+  }
+  for (const auto& [name, rows] : unwritten.integer_arrays) {
+    integers.create_unwritten<long long>(name, rows, 0, "-", integer_text(name));
   }
 }
 
-void write_contents(Hdf5Group root, const CheckpointData& data) {
+void write_contents(Hdf5Group root, const CheckpointData& data, const CheckpointShape& unwritten) {
   root.set_string_attribute("format", format_name);
   root.set_integer_attribute("format_version", format_version);
   stamp_provenance(root);
@@ -46,7 +56,7 @@ void write_contents(Hdf5Group root, const CheckpointData& data) {
   for (const auto& [name, value] : data.integers) integers.set_integer_attribute(name, value);
   Hdf5Group strings = root.create_group("strings");
   for (const auto& [name, value] : data.strings) strings.set_string_attribute(name, value);
-  write_arrays(root, data);
+  write_arrays(root, data, unwritten);
 }
 
 void check_format(const Hdf5Group& root) {
@@ -73,9 +83,7 @@ void read_arrays(const Hdf5Group& root, CheckpointData& data) {
   }
 }
 
-}  // namespace
-
-void write_checkpoint(const std::string& path, const CheckpointData& data) {
+void check_contents(const std::string& path, const CheckpointData& data) {
   check_names(path, data.reals, false);
   check_names(path, data.integers, false);
   check_names(path, data.strings, false);
@@ -89,11 +97,39 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
                     " (a bug in the caller)");
     }
   }
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const CheckpointData& data) {
+  check_contents(path, data);
   write_through_temporary(path, [&](const std::string& tmp) {
     Hdf5File file = Hdf5File::create(tmp);
-    write_contents(file.root(), data);
+    write_contents(file.root(), data, {});
     file.close();
   });
+}
+
+void create_checkpoint_shell(const std::string& file_path, const CheckpointData& data,
+                             const CheckpointShape& unwritten) {
+  check_contents(file_path, data);
+  check_names(file_path, unwritten.real_arrays, true);
+  check_names(file_path, unwritten.integer_arrays, true);
+  for (const auto& entry : unwritten.real_arrays) {
+    if (data.real_arrays.count(entry.first) != 0) {
+      throw IoError("cannot write checkpoint " + file_path + ": real array '" + entry.first +
+                    "' is both given and left to fill (a bug in the caller)");
+    }
+  }
+  for (const auto& entry : unwritten.integer_arrays) {
+    if (data.integer_arrays.count(entry.first) != 0) {
+      throw IoError("cannot write checkpoint " + file_path + ": integer array '" + entry.first +
+                    "' is both given and left to fill (a bug in the caller)");
+    }
+  }
+  Hdf5File file = Hdf5File::create(file_path);
+  write_contents(file.root(), data, unwritten);
+  file.close();
 }
 
 CheckpointData read_checkpoint(const std::string& path) {

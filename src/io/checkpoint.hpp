@@ -41,6 +41,22 @@ struct CheckpointData {
 /// the previous file at `path` (if any) is then untouched.
 void write_checkpoint(const std::string& path, const CheckpointData& data);
 
+/// The arrays a parallel run's ranks fill together: rows x cols float64
+/// (cols >= 1, stored 2-D as write_checkpoint stores its real arrays) and
+/// 1-D int64 of `rows`.
+struct CheckpointShape {
+  std::map<std::string, std::pair<std::size_t, std::size_t>> real_arrays;  // name -> rows, cols
+  std::map<std::string, std::size_t> integer_arrays;                         // name -> rows
+};
+
+/// For the ranks of a parallel run (src/parallel/collective_output.hpp):
+/// creates `file_path` (not atomically; the caller renames a temporary
+/// file) with everything in `data` written, and the arrays of `unwritten`
+/// allocated but not written, for the ranks to fill. A name may not be in
+/// both. IoError on failure.
+void create_checkpoint_shell(const std::string& file_path, const CheckpointData& data,
+                             const CheckpointShape& unwritten);
+
 /// Reads a checkpoint written by write_checkpoint; IoError naming the file
 /// and the entry if it is not a complete damsph checkpoint.
 CheckpointData read_checkpoint(const std::string& path);

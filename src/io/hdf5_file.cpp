@@ -48,12 +48,20 @@ std::string hdf5_reason() {
   return inner.substr(start + marker.size(), end - start - marker.size());
 }
 
+}  // namespace
+
+std::string hdf5_last_error() { return hdf5_reason(); }
+
+namespace {
+
 [[noreturn]] void fail(const std::string& what, const std::string& hint) {
   throw IoError(what + ": " + hdf5_reason() + hint);
 }
 
+}  // namespace
+
 template <class T>
-hid_t memory_type() {
+hid_t hdf5_memory_type() {
   if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
   else if constexpr (std::is_same_v<T, float>) return H5T_NATIVE_FLOAT;
   else if constexpr (std::is_same_v<T, long>) return H5T_NATIVE_LONG;
@@ -61,6 +69,13 @@ hid_t memory_type() {
   else if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
   else if constexpr (std::is_same_v<T, std::uint16_t>) return H5T_NATIVE_UINT16;
   else return H5T_NATIVE_UINT8;
+}
+
+namespace {
+
+template <class T>
+hid_t memory_type() {
+  return hdf5_memory_type<T>();
 }
 
 /// The type stored in the file: fixed little-endian, whatever the machine.
@@ -384,6 +399,29 @@ void Hdf5Group::write_array(const std::string& name, const T* values,
 }
 
 template <class T>
+void Hdf5Group::create_unwritten(const std::string& name, std::size_t rows, std::size_t cols,
+                                 const std::string& units, const std::string& description) {
+  static_assert(is_hdf5_element<T>, "not a type damsph stores in HDF5");
+  const std::string what = "cannot create dataset " + child_path(name) + " in " + file_;
+  const std::vector<hsize_t> dims = cols == 0 ? std::vector<hsize_t>{rows} : std::vector<hsize_t>{rows, cols};
+  H5Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  H5Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  // Allocated now and never filled: the writers fill every element.
+  if (H5Pset_layout(properties.get(), H5D_CONTIGUOUS) < 0 ||
+      H5Pset_alloc_time(properties.get(), H5D_ALLOC_TIME_EARLY) < 0 ||
+      H5Pset_fill_time(properties.get(), H5D_FILL_TIME_NEVER) < 0) {
+    fail(what, "");
+  }
+  H5Handle set(H5Dcreate2(id(), name.c_str(), stored_type<T>(), space.get(), H5P_DEFAULT,
+                          properties.get(), H5P_DEFAULT),
+               H5Dclose);
+  if (!set.valid()) fail(what, "; check the free space");
+  Hdf5Dataset dataset(std::move(set), file_, child_path(name));
+  dataset.set_string_attribute("units", units);
+  dataset.set_string_attribute("description", description);
+}
+
+template <class T>
 void Hdf5Group::write_vector(const std::string& name, const T* values, std::size_t count,
                              const std::string& units, const std::string& description) {
   write_array(name, values, {hsize_t{count}}, units, description);
@@ -397,6 +435,9 @@ void Hdf5Group::write_matrix(const std::string& name, const T* values, std::size
 }
 
 #define DAMSPH_HDF5_ELEMENT(T)                                                                   \
+  template hid_t hdf5_memory_type<T>();                                                          \
+  template void Hdf5Group::create_unwritten<T>(const std::string&, std::size_t, std::size_t,     \
+                                               const std::string&, const std::string&);          \
   template void Hdf5Dataset::read_into<T>(T*, std::size_t) const;                                \
   template std::vector<T> Hdf5Dataset::read<T>() const;                                          \
   template Matrix<T> Hdf5Dataset::read_matrix<T>() const;                                        \

@@ -35,6 +35,14 @@ inline constexpr bool is_hdf5_element =
     std::is_same_v<T, long long> || std::is_same_v<T, std::uint32_t> ||
     std::is_same_v<T, std::uint16_t> || std::is_same_v<T, std::uint8_t>;
 
+/// HDF5's innermost reason for its last failure (the operating system's
+/// words where a file driver gives them); clears HDF5's error stack.
+std::string hdf5_last_error();
+
+/// The HDF5 memory type of T (H5T_NATIVE_DOUBLE for double, ...).
+template <class T>
+hid_t hdf5_memory_type();
+
 /// A 2-D array, rows x cols, stored row by row.
 template <class T>
 struct Matrix {
@@ -121,6 +129,15 @@ class Hdf5Group : public Hdf5Object {
   template <class T>
   void write_matrix(const std::string& name, const T* values, std::size_t rows,
                     std::size_t cols, const std::string& units, const std::string& description);
+
+  /// Creates a dataset of `rows` x `cols` values of T (`cols` 0: a 1-D
+  /// dataset of `rows`), with its units and description, allocated in the
+  /// file but not written: for a writer that fills it in parts afterwards,
+  /// such as the ranks of a parallel run (src/parallel/collective_output.hpp).
+  /// Stored contiguous, the layout parallel writes are fastest into.
+  template <class T>
+  void create_unwritten(const std::string& name, std::size_t rows, std::size_t cols,
+                        const std::string& units, const std::string& description);
 
   template <class T>
   std::vector<T> read_vector(const std::string& name) const {

@@ -50,14 +50,13 @@ void check_keys(const std::string& path, const KeyValues& values, const char* gr
   }
 }
 
-void write_header(Hdf5Group header, const SnapshotData& data) {
-  const SnapshotHeader& h = data.header;
+void write_header(Hdf5Group header, const SnapshotHeader& h, std::size_t count) {
   header.set_real_attribute("time", h.time);
   header.set_integer_attribute("step", h.step);
   header.set_real_attribute("dp", h.dp);
   header.set_real_attribute("h", h.h);
   header.set_integer_attribute("dimension", h.dimension);
-  header.set_integer_attribute("particle_count", static_cast<long long>(data.size()));
+  header.set_integer_attribute("particle_count", static_cast<long long>(count));
   header.set_string_attribute("backend", h.backend);
   header.set_string_attribute("case_name", h.case_name);
   stamp_provenance(header);
@@ -68,19 +67,56 @@ void write_key_values(Hdf5Group group, const KeyValues& values) {
   for (const auto& [name, value] : values) group.set_string_attribute(name, value);
 }
 
+// The particle datasets: name, units, description (position and velocity
+// are N x 3, the others N).
+constexpr char position_text[] = "particle position (x, y, z)";
+constexpr char velocity_text[] = "particle velocity (x, y, z)";
+constexpr char density_text[] = "particle density";
+constexpr char pressure_text[] = "particle pressure";
+constexpr char id_text[] = "particle id, stable over the run";
+constexpr char mk_text[] = "DualSPHysics mk of the particle's block";
+
+std::string kind_text() { return std::string("kind of particle: ") + kind_codes; }
+
 void write_particles(Hdf5Group particles, const SnapshotData& data) {
   const std::size_t n = data.size();
-  particles.write_matrix("position", coordinates(data.position), n, 3, "m",
-                         "particle position (x, y, z)");
-  particles.write_matrix("velocity", coordinates(data.velocity), n, 3, "m/s",
-                         "particle velocity (x, y, z)");
-  particles.write_vector("density", data.density, "kg/m3", "particle density");
-  particles.write_vector("pressure", data.pressure, "Pa", "particle pressure");
-  particles.write_vector("id", data.id, "-", "particle id, stable over the run");
-  particles.write_vector("mk", data.mk, "-", "DualSPHysics mk of the particle's block");
+  particles.write_matrix("position", coordinates(data.position), n, 3, "m", position_text);
+  particles.write_matrix("velocity", coordinates(data.velocity), n, 3, "m/s", velocity_text);
+  particles.write_vector("density", data.density, "kg/m3", density_text);
+  particles.write_vector("pressure", data.pressure, "Pa", pressure_text);
+  particles.write_vector("id", data.id, "-", id_text);
+  particles.write_vector("mk", data.mk, "-", mk_text);
   particles.write_vector("kind", reinterpret_cast<const std::uint8_t*>(data.kind.data()), n, "-",
-                         std::string("kind of particle: ") + kind_codes);
+                         kind_text());
   particles.dataset("kind").set_string_attribute("codes", kind_codes);
+}
+
+void create_particles(Hdf5Group particles, std::size_t n) {
+  particles.create_unwritten<double>("position", n, 3, "m", position_text);
+  particles.create_unwritten<double>("velocity", n, 3, "m/s", velocity_text);
+  particles.create_unwritten<double>("density", n, 0, "kg/m3", density_text);
+  particles.create_unwritten<double>("pressure", n, 0, "Pa", pressure_text);
+  particles.create_unwritten<std::uint32_t>("id", n, 0, "-", id_text);
+  particles.create_unwritten<std::uint16_t>("mk", n, 0, "-", mk_text);
+  particles.create_unwritten<std::uint8_t>("kind", n, 0, "-", kind_text());
+  particles.dataset("kind").set_string_attribute("codes", kind_codes);
+}
+
+/// The file's groups and attributes; then `fill` the particles group.
+template <class Fill>
+void write_file(const std::string& file_path, const SnapshotHeader& header, std::size_t count,
+                const KeyValues& parameters, const KeyValues& unused_parameters, Fill fill) {
+  Hdf5File file = Hdf5File::create(file_path);
+  {
+    Hdf5Group root = file.root();
+    root.set_string_attribute("format", format_name);
+    root.set_integer_attribute("format_version", format_version);
+    write_header(root.create_group("Header"), header, count);
+    write_key_values(root.create_group("Parameters"), parameters);
+    write_key_values(root.create_group("UnusedParameters"), unused_parameters);
+    fill(root.create_group("Particles"));
+  }
+  file.close();
 }
 
 void check_format(const Hdf5Group& root) {
@@ -164,18 +200,21 @@ void write_snapshot(const std::string& path, const SnapshotData& data,
   check_keys(path, parameters, "Parameters");
   check_keys(path, unused_parameters, "UnusedParameters");
   write_through_temporary(path, [&](const std::string& tmp) {
-    Hdf5File file = Hdf5File::create(tmp);
-    {
-      Hdf5Group root = file.root();
-      root.set_string_attribute("format", format_name);
-      root.set_integer_attribute("format_version", format_version);
-      write_header(root.create_group("Header"), data);
-      write_key_values(root.create_group("Parameters"), parameters);
-      write_key_values(root.create_group("UnusedParameters"), unused_parameters);
-      write_particles(root.create_group("Particles"), data);
-    }
-    file.close();
+    write_file(tmp, data.header, data.size(), parameters, unused_parameters,
+               [&](Hdf5Group particles) { write_particles(std::move(particles), data); });
   });
+}
+
+void create_snapshot_shell(const std::string& file_path, const SnapshotHeader& header,
+                           std::size_t count, const KeyValues& parameters,
+                           const KeyValues& unused_parameters) {
+  SnapshotData shape;
+  shape.header = header;
+  check_sizes(file_path, shape);
+  check_keys(file_path, parameters, "Parameters");
+  check_keys(file_path, unused_parameters, "UnusedParameters");
+  write_file(file_path, header, count, parameters, unused_parameters,
+             [&](Hdf5Group particles) { create_particles(std::move(particles), count); });
 }
 
 SnapshotData read_snapshot(const std::string& path) {

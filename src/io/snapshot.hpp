@@ -28,7 +28,8 @@
 // Every dataset has the string attributes `units` and `description`; "-"
 // marks labels that have no unit. A 2-D case (dimension 2, the x-z plane)
 // still stores 3 coordinates, y being the plane's y. All strings are UTF-8.
-// Particles are stored in the order of the arrays given (not sorted by id).
+// Particles are stored in the order of the arrays given (not sorted by id;
+// a parallel run writes each rank's particles in id order, rank after rank).
 //
 // The file is written under a temporary name and renamed when complete, so a
 // file under a final name is always a complete snapshot.
@@ -71,6 +72,18 @@ using KeyValues = std::vector<std::pair<std::string, std::string>>;
 /// non-empty and unique. IoError on any failure, leaving `path` untouched.
 void write_snapshot(const std::string& path, const SnapshotData& data,
                     const KeyValues& parameters, const KeyValues& unused_parameters);
+
+/// For the ranks of a parallel run, which write their particles into one
+/// file together (src/parallel/collective_output.hpp): creates `file_path`
+/// (not atomically; the caller writes a temporary file and renames it) with
+/// every group and attribute write_snapshot writes, and the datasets of
+/// /Particles allocated for `count` particles but not written. Each rank
+/// then writes its rows of /Particles/position (N x 3 float64), velocity
+/// (N x 3 float64), density, pressure (N float64), id (N uint32), mk (N
+/// uint16) and kind (N uint8).
+void create_snapshot_shell(const std::string& file_path, const SnapshotHeader& header,
+                           std::size_t count, const KeyValues& parameters,
+                           const KeyValues& unused_parameters);
 
 /// Reads a whole snapshot back; IoError naming the file and the dataset if it
 /// is not a complete damsph snapshot.

@@ -151,6 +151,17 @@ ParticleArrays<D> ParallelDomain<D>::gather(ParticleArrays<D>& p, const std::vec
   return out;
 }
 
+template <int D>
+ParticleArrays<D> ParallelDomain<D>::own_in_id_order(ParticleArrays<D>& p) const {
+  std::vector<std::uint32_t> mine(own_);
+  std::iota(mine.begin(), mine.end(), 0u);
+  std::sort(mine.begin(), mine.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+  ParticleArrays<D> out = unpack_particles_merged_by_id<D>({pack_particles<D>(p, mine)}, p.derived_in_float);
+  out.moving = p.moving;
+  out.walls = p.walls;
+  return out;
+}
+
 template class ParallelDomain<2>;
 template class ParallelDomain<3>;
 

@@ -54,6 +54,9 @@ class ParallelDomain {
   /// not depend on the number of ranks); the others get empty arrays.
   /// With `chosen` (indices of own particles, any order): those only.
   ParticleArrays<D> gather(ParticleArrays<D>& p, const std::vector<std::uint32_t>* chosen = nullptr) const;
+  /// A copy of this rank's own particles of `p` (no halos), in id order,
+  /// with the tables kept by id: what the rank writes of a collective output.
+  ParticleArrays<D> own_in_id_order(ParticleArrays<D>& p) const;
 
   std::size_t own() const { return own_; }
   const Decomposition<D>& decomposition() const { return decomposition_; }

@@ -450,6 +450,13 @@ const ParticleArrays<D>& Simulation<D>::particles() {
 }
 
 template <int D>
+ParticleArrays<D> Simulation<D>::own_particles() {
+  backend_->sync_to_host();
+  if (!parallel_) return backend_->host_particles();
+  return parallel_->own_in_id_order(backend_->host_particles());
+}
+
+template <int D>
 void Simulation<D>::check_parallel_support() const {
   if (std::string(backend_->name()) != "cpu")
     throw std::invalid_argument(std::string("parallel runs (mpirun) run the cpu backend only (not ") +
@@ -509,11 +516,8 @@ template <int D>
 RunOutcome Simulation<D>::run(RunObserver<D>& observer, double time_max) {
   const double out = settings_.time_out;
   const double eps = 1e-9 * out;
-  const bool rank0 = !parallel_ || parallel_->mpi().rank() == 0;
-  const auto output = [&](std::int64_t index) {
-    if (parallel_) particles();  // collective: the whole run on rank 0
-    if (rank0) observer.on_output(*this, index);
-  };
+  // Every rank's observer: in a parallel run the output is collective.
+  const auto output = [&](std::int64_t index) { observer.on_output(*this, index); };
   if (counters_.snapshots == 0) {
     counters_.next_output = 1;
     counters_.snapshots = 1;

@@ -84,6 +84,10 @@ template <int D>
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  /// At an output time. In a parallel run it is called on every rank and
+  /// is collective: each rank's observer either calls sim.particles()
+  /// (the gather to rank 0) or writes its own particles with the others
+  /// (sim.own_particles(), parallel/collective_output.hpp), all the same way.
   virtual void on_output(Simulation<D>& sim, std::int64_t index) = 0;
   virtual void on_step(const StepReport& report) = 0;
   virtual void on_exclusions(const std::vector<ExcludedParticle>& excluded) = 0;
@@ -113,8 +117,9 @@ class Simulation {
   /// leaves each rank its share (rank 0 hands each particle to its owner and
   /// sends every rank the tables kept by id). From then on step() and run()
   /// are collective, particles() is the whole run's on rank 0 (in id order)
-  /// and empty elsewhere, and only rank 0 calls the observer's on_output,
-  /// on_step, on_exclusions, on_gauges and on_log. Throws
+  /// and empty elsewhere, every rank calls the observer's on_output (see
+  /// RunObserver) and only rank 0 its on_step, on_exclusions, on_gauges and
+  /// on_log. Throws
   /// std::invalid_argument, on every rank alike and before any message, for
   /// what parallel runs do not take yet.
   Simulation(const SolverSettings& settings, ParticleArrays<D> particles,
@@ -140,6 +145,10 @@ class Simulation {
   /// only the fluid within the due gauges' reach (solver/gauge_reach.hpp),
   /// in id order, which the gauges read as the whole run.
   const ParticleArrays<D>& gauge_particles();
+  /// A copy of this rank's own particles in id order, halos left out: what
+  /// it writes of a parallel run's collective outputs (the copy the
+  /// gather's ranks send). In one process, a copy of particles().
+  ParticleArrays<D> own_particles();
   /// Pressure (Pa) at a density (kg/m3): the run's equation of state (the
   /// particles keep no pressure; outputs compute it from the density).
   Real pressure(Real density) const { return physics_.eos.pressure(density); }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `mpirun -np N damsph run` against one rank (ctest Mpi.Run.*): the same
-# snapshots, steps, gauges and exclusions to the bit for N = 2, 3, 4; a rank
+# snapshots, steps, gauges and exclusions to the bit for N = 2, 3, 4, with
+# the outputs written by every rank together or gathered to rank 0; a rank
 # killed mid-run ends the whole run without a hang, and the run resumes from
 # its checkpoint with another N to the same final state; only rank 0 reads
 # the case.
@@ -75,6 +76,13 @@ for n in 2 3 4; do
   compare "$work/ranks1" "$work/ranks$n" "$n ranks against 1"
   grep -q "parallel run: $n ranks" "$work/ranks$n/run.log" || { echo "FAIL: no parallel line in run.log"; exit 1; }
 done
+
+# The outputs gathered to rank 0 and written there instead of by every
+# rank together (the way of a build without parallel HDF5): the same files.
+run 2 "$work/gathered" "$case" --tmax "$tmax" --parallel-output gather
+compare "$work/ranks1" "$work/gathered" "2 ranks, outputs gathered to rank 0"
+grep -q "rank 0 gathers the particles and writes the outputs" "$work/gathered/run.log" ||
+  { echo "FAIL: run.log does not say the outputs were gathered"; exit 1; }
 
 # The case is read once, on rank 0: ranks 1 and 2 are given a file that is
 # no case at all (an MPMD launch) and the run is still 1 rank's.

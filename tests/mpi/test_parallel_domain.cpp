@@ -262,6 +262,7 @@ TEST(MpiParallelDomain, BedColumnsAddUpToTheWholeRunsWhereTheyAreRead) {
 int main(int argc, char** argv) {
   damsph::MpiContext mpi(&argc, &argv);
   damsph::world = &mpi;
+  damsph::set_mpi_world(&mpi);  // for tests/mpi/test_collective_output.cpp
   ::testing::InitGoogleTest(&argc, argv);
   // Only rank 0 prints the report; every rank's failures count in the exit code.
   if (mpi.rank() != 0) {
