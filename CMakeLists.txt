@@ -258,9 +258,16 @@ if(DAMSPH_BUILD_TESTS)
     set_tests_properties(Mpi.Bench PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
       "parallel: 2 ranks x 1 threads; per evaluation of the forces [0-9]+ halo particles" ENVIRONMENT
       "${DAMSPH_MPI_TEST_ENV}")
+    # The runs' outputs are written by every rank together where the build
+    # can (parallel HDF5), else gathered; the script also runs the gather.
+    if(HDF5_IS_PARALLEL)
+      set(DAMSPH_MPI_RUN_OUTPUT collective)
+    else()
+      set(DAMSPH_MPI_RUN_OUTPUT gather)
+    endif()
     set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D Mpi.Run.MdbcShiftBed2D Mpi.Run.MdbcShiftBed3D
       PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "${DAMSPH_MPI_TEST_ENV}")
+      "${DAMSPH_MPI_TEST_ENV};DAMSPH_TEST_PARALLEL_OUTPUT=${DAMSPH_MPI_RUN_OUTPUT}")
   endif()
   add_test(NAME Validate.QuickSuite COMMAND damsph validate --no-plot -o ${CMAKE_BINARY_DIR}/validate-quick)
   set_tests_properties(Validate.QuickSuite PROPERTIES TIMEOUT 600)

@@ -34,6 +34,8 @@
 #include "io/xdmf.hpp"
 #include "parallel/byte_stream.hpp"
 #include "parallel/collective_output.hpp"
+#include "parallel/particle_packing.hpp"
+#include "case/memory_check.hpp"
 #include "parallel/mpi_context.hpp"
 #include "parallel/settings_packing.hpp"
 #include "solver/physics_setup.hpp"
@@ -71,6 +73,31 @@ std::string settings_text(const SolverSettings& s, const CaseSpec& spec) {
   for (const CaseWarning& w : spec.warnings)
     text += fmt::format("# {}:{}: {}\n", w.where.file, w.where.line, w.message);
   return text;
+}
+
+/// How a parallel run writes its outputs (docs/parallel.md), and why.
+struct OutputChoice {
+  bool collective = false;
+  std::string why;
+};
+
+/// --parallel-output auto: gathered to rank 0, whose background thread
+/// writes them while the run steps on (measured faster here than every
+/// rank writing together, docs/performance.md), as long as the gathered
+/// run fits in a quarter of the memory rank 0 has free; beyond that (and
+/// past about 1e8 particles), every rank writes its own part.
+OutputChoice choose_parallel_output(const std::string& option, std::size_t particles, int dimension) {
+  const double per = 2.0 * static_cast<double>(dimension == 2 ? packed_particle_bytes<2>() : packed_particle_bytes<3>()) +
+                     snapshot_bytes_per_particle() +
+                     (dimension == 2 ? checkpoint_bytes_per_particle<2>() : checkpoint_bytes_per_particle<3>());
+  const double gathered = per * static_cast<double>(particles), free = available_memory_bytes();
+  const std::string sizes = fmt::format("the gathered outputs take {:.2g} GB of rank 0's {:.3g} GB free", gathered / 1e9, free / 1e9);
+  if (option == "collective") return {true, "--parallel-output collective"};
+  if (option == "gather") return {false, "--parallel-output gather; " + sizes};
+  if (gathered <= 0.25 * free) return {false, "auto: " + sizes + "; --parallel-output collective writes from every rank"};
+  if (collective_output_built()) return {true, "auto: " + sizes + ", more than a quarter"};
+  return {false, "auto: " + sizes + ", more than a quarter, but this build has no parallel HDF5 "
+                 "(libhdf5-openmpi-dev) to write from every rank"};
 }
 
 /// A parallel run's snapshot written by every rank together
@@ -380,7 +407,8 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
                   const std::string& case_name, CaseSpec& spec,
                   InitialParticles& initial, const SolverSettings& settings,
                   const CheckpointData* resume_from, std::map<std::string, std::string> meta,
-                  bool collective) {
+                  const OutputChoice& output) {
+  const bool collective = output.collective;
   KeyValues parameters = settings_as_key_values(settings);
   KeyValues unused;
   for (const Parameter& p : unused_parameters(spec)) unused.emplace_back(p.key, p.value);
@@ -406,8 +434,8 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
     log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the largest rank holds more than "
                          "{:.0f} % over the mean; rank 0 read the case; {}",
                          mpi.size(), omp_get_max_threads(), 100 * o.rebalance,
-                         collective ? "every rank writes its particles into each snapshot and checkpoint (parallel HDF5)"
-                                    : "rank 0 gathers the particles and writes the outputs"));
+                         collective ? "every rank writes its particles into each snapshot and checkpoint (parallel HDF5; " + output.why + ")"
+                                    : "rank 0 gathers the particles and writes the outputs (" + output.why + ")"));
     log.line("decomposition: " + sim_load_line(*sim));  // collective, as in run_other_rank
   }
   const double t0 = sim->counters().time;
@@ -573,6 +601,9 @@ int run_job(const RunOptions& options) {
         return 1;
       }
     }
+    const auto checkpoint_ids = checkpoint.integer_arrays.find("id");
+    const std::size_t run_particles =
+        o.resume && checkpoint_ids != checkpoint.integer_arrays.end() ? checkpoint_ids->second.size() : initial.size();
     if (o.resume) {
       const auto written = checkpoint.integers.find("snapshots");
       const auto time = checkpoint.reals.find("time");
@@ -619,20 +650,21 @@ int run_job(const RunOptions& options) {
     auto meta = options_meta(o, o.dp);
     meta["case_file"] = case_name;
     const CheckpointData* resume_from = o.resume ? &checkpoint : nullptr;
-    const bool collective = mpi.active() && o.parallel_output != "gather" && collective_output_built();
+    const OutputChoice output = mpi.active() ? choose_parallel_output(o.parallel_output, run_particles, settings.dimension)
+                                             : OutputChoice{};
     if (mpi.active()) {
       RunStart start;
       start.ok = true;
       start.dp = o.dp, start.tmax = o.tmax, start.backend = o.backend, start.precision = o.precision;
-      start.collective_output = collective;
+      start.collective_output = output.collective;
       if (resume_from) restore_counters(*resume_from, start.counters);
       start.settings = settings;
       agreed = true;
       send_start(mpi, start);
     }
     if (settings.dimension == 2)
-      return run_dimension<2>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta, collective);
-    return run_dimension<3>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta, collective);
+      return run_dimension<2>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta, output);
+    return run_dimension<3>(o, *dir, log, case_name, spec, initial, settings, resume_from, meta, output);
   } catch (const CaseError& e) {
     std::cerr << e.what() << "\n";
     disagree();

@@ -30,6 +30,11 @@ open(out, "w").write(xml)
 PY
   case="$work/case.xml"
 fi
+# How the runs write their outputs: collective (every rank its part; ctest
+# sets it where the build has parallel HDF5), gather or auto. The resume
+# after a kill runs with auto (gathered outputs for these small cases), so
+# a checkpoint written one way is resumed the other.
+output_mode=${DAMSPH_TEST_PARALLEL_OUTPUT:-auto}
 run() {  # ranks, output folder, extra arguments
   local n=$1 out=$2
   shift 2
@@ -72,9 +77,13 @@ PY
 
 run 1 "$work/ranks1" "$case" --tmax "$tmax"
 for n in 2 3 4; do
-  run "$n" "$work/ranks$n" "$case" --tmax "$tmax"
+  run "$n" "$work/ranks$n" "$case" --tmax "$tmax" --parallel-output "$output_mode"
   compare "$work/ranks1" "$work/ranks$n" "$n ranks against 1"
   grep -q "parallel run: $n ranks" "$work/ranks$n/run.log" || { echo "FAIL: no parallel line in run.log"; exit 1; }
+  if [ "$output_mode" = collective ]; then
+    grep -q "every rank writes its particles into each snapshot and checkpoint" "$work/ranks$n/run.log" ||
+      { echo "FAIL: run.log does not say every rank wrote the outputs"; exit 1; }
+  fi
 done
 
 # The outputs gathered to rank 0 and written there instead of by every
@@ -96,7 +105,8 @@ compare "$work/ranks1" "$out" "3 ranks, the case read by rank 0 alone"
 # A rank killed after the first snapshot: the run ends (no hang), the
 # checkpoint stays, and the run resumes on 3 ranks to 1 rank's final state.
 out="$work/killed"
-"$mpiexec" -np 2 --oversubscribe "$damsph" run "$case" -o "$out" --dp "$dp" --tmax "$tmax" -q > "$out.log" 2>&1 &
+"$mpiexec" -np 2 --oversubscribe "$damsph" run "$case" -o "$out" --dp "$dp" --tmax "$tmax" -q \
+  --parallel-output "$output_mode" > "$out.log" 2>&1 &
 launcher=$!
 for _ in $(seq 1 600); do
   [ -f "$out/snapshots/part_0001.h5" ] && break
