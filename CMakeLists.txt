@@ -215,7 +215,11 @@ if(DAMSPH_BUILD_TESTS)
   # told otherwise: the variables are set for these tests only.
   # Containers often forbid the cross-memory attach that OpenMPI's shared
   # memory transport uses for large messages: copy through the buffer instead.
-  set(DAMSPH_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  # Ranks that wait yield the core (mpi_yield_when_idle), and the runs go
+  # alone (RUN_SERIAL, below): 4 ranks spinning on 2 cores beside another
+  # test ran 10 times slower (Mpi.Run.MdbcShiftBed2D: 27 s alone, over 300 s
+  # in the full suite).
+  set(DAMSPH_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1")
   if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     file(GLOB DAMSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/mpi/*.cpp)
     add_executable(damsph_mpi_tests ${DAMSPH_MPI_TEST_SOURCES})
@@ -265,8 +269,13 @@ if(DAMSPH_BUILD_TESTS)
     else()
       set(DAMSPH_MPI_RUN_OUTPUT gather)
     endif()
-    set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D Mpi.Run.MdbcShiftBed2D Mpi.Run.MdbcShiftBed3D
-      PROPERTIES TIMEOUT 300 ENVIRONMENT
+    # The two DBC cases also run with the outputs gathered (the mDBC ones
+    # would test the same output code at twice their cost).
+    set_tests_properties(Mpi.Run.DamBreak2D Mpi.Run.TurinGate3D
+      PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT
+      "${DAMSPH_MPI_TEST_ENV};DAMSPH_TEST_PARALLEL_OUTPUT=${DAMSPH_MPI_RUN_OUTPUT};DAMSPH_TEST_GATHER_TOO=1")
+    set_tests_properties(Mpi.Run.MdbcShiftBed2D Mpi.Run.MdbcShiftBed3D
+      PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT
       "${DAMSPH_MPI_TEST_ENV};DAMSPH_TEST_PARALLEL_OUTPUT=${DAMSPH_MPI_RUN_OUTPUT}")
   endif()
   add_test(NAME Validate.QuickSuite COMMAND damsph validate --no-plot -o ${CMAKE_BINARY_DIR}/validate-quick)

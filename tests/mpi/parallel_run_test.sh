@@ -87,11 +87,13 @@ for n in 2 3 4; do
 done
 
 # The outputs gathered to rank 0 and written there instead of by every
-# rank together (the way of a build without parallel HDF5): the same files.
-run 2 "$work/gathered" "$case" --tmax "$tmax" --parallel-output gather
-compare "$work/ranks1" "$work/gathered" "2 ranks, outputs gathered to rank 0"
-grep -q "rank 0 gathers the particles and writes the outputs" "$work/gathered/run.log" ||
-  { echo "FAIL: run.log does not say the outputs were gathered"; exit 1; }
+# rank together (DAMSPH_TEST_GATHER_TOO=1): the same files.
+if [ "${DAMSPH_TEST_GATHER_TOO:-0}" = 1 ]; then
+  run 2 "$work/gathered" "$case" --tmax "$tmax" --parallel-output gather
+  compare "$work/ranks1" "$work/gathered" "2 ranks, outputs gathered to rank 0"
+  grep -q "rank 0 gathers the particles and writes the outputs" "$work/gathered/run.log" ||
+    { echo "FAIL: run.log does not say the outputs were gathered"; exit 1; }
+fi
 
 # The case is read once, on rank 0: ranks 1 and 2 are given a file that is
 # no case at all (an MPMD launch) and the run is still 1 rank's.
