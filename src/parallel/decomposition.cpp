@@ -125,15 +125,22 @@ Decomposition<D> bisect(const CellGridShape<D>& shape, int ranks, const AxisCoun
 }
 
 template <int D>
-AxisCounts<D> local_axis_counts(const CellGridShape<D>& shape, const std::vector<Vec<D>>& position) {
+AxisCounts<D> local_axis_counts(const CellGridShape<D>& shape, const std::vector<Vec<D>>& position,
+                                std::vector<std::int64_t> weight) {
+  if (!weight.empty() && weight.size() != position.size())
+    throw std::invalid_argument("local_axis_counts: one weight per particle");
   // The particles' cells, once.
   auto cells = std::make_shared<std::vector<std::array<int, D>>>(position.size());
   for (std::size_t i = 0; i < position.size(); ++i)
     for (int a = 0; a < D; ++a) (*cells)[i][static_cast<std::size_t>(a)] = shape.coordinate(position[i][a], a);
-  return [cells](const CellBox<D>& box, int axis) {
+  auto weights = std::make_shared<const std::vector<std::int64_t>>(std::move(weight));
+  return [cells, weights](const CellBox<D>& box, int axis) {
     std::vector<std::int64_t> h(static_cast<std::size_t>(std::max(0, box.hi[axis] - box.lo[axis])), 0);
-    for (const auto& c : *cells)
-      if (box.contains(c.data())) ++h[static_cast<std::size_t>(c[static_cast<std::size_t>(axis)] - box.lo[axis])];
+    for (std::size_t i = 0; i < cells->size(); ++i) {
+      const auto& c = (*cells)[i];
+      if (box.contains(c.data()))
+        h[static_cast<std::size_t>(c[static_cast<std::size_t>(axis)] - box.lo[axis])] += weights->empty() ? 1 : (*weights)[i];
+    }
     return h;
   };
 }
@@ -159,7 +166,9 @@ template struct Decomposition<2>;
 template struct Decomposition<3>;
 template Decomposition<2> bisect<2>(const CellGridShape<2>&, int, const AxisCounts<2>&);
 template Decomposition<3> bisect<3>(const CellGridShape<3>&, int, const AxisCounts<3>&);
-template AxisCounts<2> local_axis_counts<2>(const CellGridShape<2>&, const std::vector<Vec<2>>&);
-template AxisCounts<3> local_axis_counts<3>(const CellGridShape<3>&, const std::vector<Vec<3>>&);
+template AxisCounts<2> local_axis_counts<2>(const CellGridShape<2>&, const std::vector<Vec<2>>&,
+                                            std::vector<std::int64_t>);
+template AxisCounts<3> local_axis_counts<3>(const CellGridShape<3>&, const std::vector<Vec<3>>&,
+                                            std::vector<std::int64_t>);
 
 }  // namespace damsph

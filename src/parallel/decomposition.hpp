@@ -80,13 +80,16 @@ Decomposition<D> bisect(const CellGridShape<D>& shape, int ranks, const AxisCoun
 
 /// AxisCounts over the given positions (one process, or one rank's share
 /// before the sum over ranks).
+/// With `weight` (one per particle): the sums of the particles' weights
+/// instead of their counts (a decomposition by work, domain.hpp).
 template <int D>
-AxisCounts<D> local_axis_counts(const CellGridShape<D>& shape, const std::vector<Vec<D>>& position);
+AxisCounts<D> local_axis_counts(const CellGridShape<D>& shape, const std::vector<Vec<D>>& position,
+                                std::vector<std::int64_t> weight = {});
 
 /// The load of each rank and whether it calls for a new decomposition: the
 /// largest over the mean, minus 1, above `threshold` (0.10 by default).
 struct LoadBalance {
-  std::vector<std::int64_t> load;  // per rank (particles)
+  std::vector<std::int64_t> load;  // per rank (particles, or microseconds of work)
   double imbalance = 0;            // max / mean - 1
   bool needs_rebalance(double threshold) const { return imbalance > threshold; }
   /// "rank 0: 1200, rank 1: 800 (max / mean - 1 = 20.0 %)".

@@ -1,6 +1,7 @@
 #include "parallel/domain.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -16,9 +17,9 @@ ParallelDomain<D>::ParallelDomain(const MpiContext& mpi, const CellGridShape<D>&
     : mpi_(mpi), shape_(shape), threshold_(threshold) {}
 
 template <int D>
-void ParallelDomain<D>::decompose(const ParticleArrays<D>& p) {
+void ParallelDomain<D>::decompose(const ParticleArrays<D>& p, std::vector<std::int64_t> weight) {
   // Every rank's histogram, summed: the same counts, so the same boxes, everywhere.
-  const AxisCounts<D> local = local_axis_counts<D>(shape_, p.position);
+  const AxisCounts<D> local = local_axis_counts<D>(shape_, p.position, std::move(weight));
   const MpiContext& mpi = mpi_;
   const AxisCounts<D> global = [&mpi, local](const CellBox<D>& box, int axis) { return mpi.sum(local(box, axis)); };
   decomposition_ = bisect<D>(shape_, mpi_.size(), global);
@@ -98,17 +99,34 @@ LoadBalance ParallelDomain<D>::load() const {
 }
 
 template <int D>
-std::string ParallelDomain<D>::rebalance_if_needed(ParticleArrays<D>& p, double time, std::int64_t step) {
-  const LoadBalance before = load();
+std::string ParallelDomain<D>::rebalance_if_needed(ParticleArrays<D>& p, double time, std::int64_t step,
+                                                   double work) {
+  const bool by_work = work >= 0;
+  const LoadBalance before =
+      by_work ? load_balance(mpi_.all_gather(std::llround(work * 1e6))) : load();  // microseconds
   if (!before.needs_rebalance(threshold_)) return "";
-  decompose(p);
+  const LoadBalance counts_before = by_work ? load() : before;
+  std::vector<std::int64_t> weight;
+  if (by_work) {
+    // Each particle weighs its rank's work per particle, in units of 1/16 ns
+    // (at least 1): fine enough to tell a dry wall from the water.
+    const double per = own_ > 0 ? work / static_cast<double>(own_) : 0;
+    weight.assign(p.size(), std::max<std::int64_t>(1, std::llround(per * 16e9)));
+  }
+  decompose(p, std::move(weight));
   const ExchangeReport moved = migrate(p);
   const std::int64_t total_moved = mpi_.sum(moved.particles);
   const LoadBalance after = load();
+  if (!by_work)
+    return fmt::format(
+        "step {}, t = {:.6g} s: load balance: {} exceeds the threshold {:.1f} %; new decomposition, {} "
+        "particles moved; now {}",
+        step, time, before.describe(), 100 * threshold_, total_moved, after.describe());
   return fmt::format(
-      "step {}, t = {:.6g} s: load balance: {} exceeds the threshold {:.1f} %; new decomposition, {} "
-      "particles moved; now {}",
-      step, time, before.describe(), 100 * threshold_, total_moved, after.describe());
+      "step {}, t = {:.6g} s: load balance: the ranks' work (us, force evaluations since the last check) {} "
+      "exceeds the threshold {:.1f} %; new decomposition weighted by each rank's work per particle, {} "
+      "particles moved; particles {} before, now {}",
+      step, time, before.describe(), 100 * threshold_, total_moved, counts_before.describe(), after.describe());
 }
 
 template <int D>

@@ -39,10 +39,16 @@ class ParallelDomain {
   /// Hands the particles that have left this rank's box to their owners
   /// and appends those that arrive (p holds own particles only).
   ExchangeReport migrate(ParticleArrays<D>& p);
-  /// If the largest rank's count exceeds the mean by more than the
-  /// threshold: a new decomposition from the present counts, and the
-  /// migration it implies. Returns the log line ("" when nothing changed).
-  std::string rebalance_if_needed(ParticleArrays<D>& p, double time, std::int64_t step);
+  /// If the largest rank's load exceeds the mean by more than the
+  /// threshold: a new decomposition, and the migration it implies. Returns
+  /// the log line ("" when nothing changed). Without `work` the load is the
+  /// particle count, and the decomposition divides the present particles.
+  /// With `work` (this rank's seconds of work since the last check, every
+  /// rank passing its own) the load is the work: the slowest rank is the one
+  /// over the mean, and the decomposition weighs each particle with its
+  /// rank's work per particle, so that the new boxes divide the estimated
+  /// work (the dry walls of a tank cost a fraction of the water).
+  std::string rebalance_if_needed(ParticleArrays<D>& p, double time, std::int64_t step, double work = -1);
   /// Appends to p the copies of the other ranks' particles in the cells
   /// within `reach` of this rank's box (by default the neighbour search's;
   /// every rank passes the same); p's first own() particles stay its own.
@@ -64,7 +70,7 @@ class ParallelDomain {
   LoadBalance load() const;
 
  private:
-  void decompose(const ParticleArrays<D>& p);
+  void decompose(const ParticleArrays<D>& p, std::vector<std::int64_t> weight = {});
   ExchangeReport send_and_keep(ParticleArrays<D>& p, const std::vector<std::vector<std::uint32_t>>& moves);
 
   const MpiContext& mpi_;

@@ -202,8 +202,10 @@ void Simulation<D>::prepare_parallel_passes() {
   // Bed friction sums over whole water columns, which the boxes cut.
   if (physics_.bed_friction.manning > 0)
     backend_->set_bed_column_reduction([this](BedColumns<D>& columns) {
+      const auto c0 = std::chrono::steady_clock::now();
       const std::int64_t sent = reduce_bed_columns<D>(parallel_->mpi(), parallel_->decomposition(), columns);
       exchange_.column_bytes += static_cast<double>(sent);
+      column_seconds_ += seconds_since(c0);
     });
 }
 
@@ -223,9 +225,12 @@ void Simulation<D>::evaluate_rates(RateSummary* summary, bool keep_halos) {
     const auto e0 = std::chrono::steady_clock::now();
     ParticleArrays<D>& p = backend_->host_particles();
     parallel_->migrate(p);
-    if (summary) {
-      const std::string line = parallel_->rebalance_if_needed(p, counters_.time, counters_.step);
+    // At the end of each window of steps, the ranks' work decides.
+    if (summary && ++balance_steps_ >= kBalanceWindow) {
+      const std::string line = parallel_->rebalance_if_needed(p, counters_.time, counters_.step, balance_work_);
       if (!line.empty()) pending_log_.push_back(line);
+      balance_work_ = 0;
+      balance_steps_ = 0;
     }
     const ExchangeReport halo = parallel_->attach_halos(p, halo_reach_);
     exchange_.halo_particles += static_cast<double>(halo.particles);
@@ -241,9 +246,11 @@ void Simulation<D>::evaluate_rates(RateSummary* summary, bool keep_halos) {
   const auto t0 = std::chrono::steady_clock::now();
   backend_->sort(grid_shape());
   const auto t1 = std::chrono::steady_clock::now();
+  const double columns_before = column_seconds_;
   RateSummary s = backend_->compute_rates(physics_);
   phase_times_.neighbours += std::chrono::duration<double>(t1 - t0).count();
   phase_times_.forces += seconds_since(t1);
+  if (parallel_) balance_work_ += seconds_since(t0) - (column_seconds_ - columns_before);
   if (parallel_) {
     // The bad particle by id: dropping the halo copies moves the indices.
     const std::int64_t bad_id =

@@ -215,6 +215,12 @@ class Simulation {
   std::size_t total_size_ = 0;
   std::vector<std::string> pending_log_;
   ExchangeStats exchange_;
+  // A parallel run's load is each rank's work: the seconds of its force
+  // evaluations (the neighbour sort and the rates, less bed friction's
+  // exchange), summed over a window of steps and compared at its end.
+  static constexpr int kBalanceWindow = 20;  // steps
+  double balance_work_ = 0, column_seconds_ = 0;
+  int balance_steps_ = 0;
   bool halos_attached_ = false;    // evaluate_rates kept them (keep_halos)
   bool parallel_passes_ready_ = false;
   HaloReach<D> halo_reach_{};      // cells, per axis, of the halos this run's passes need

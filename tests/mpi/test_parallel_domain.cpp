@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <random>
@@ -196,6 +197,49 @@ TEST(MpiParallelDomain, MigrationAndRebalanceKeepEveryParticleOnce) {
   } else {
     EXPECT_EQ(out.size(), 0u);
   }
+}
+
+// The load by work: each rank reports the work of its own particles, here
+// a known cost per particle (4 for the water, 1 for a wall, as water costs
+// several walls in the force loop), and the decomposition weighs each
+// particle with its rank's mean. The ranks' work must then come within the
+// threshold's reach of the mean, wherever the walls and the water lie,
+// and every particle stays once.
+TEST(MpiParallelDomain, RebalanceByWorkEvensTheRanksWork) {
+  const ParticleArrays<3> all = global_particles(16000);
+  ParticleArrays<3> p = case_on_rank0(all);
+  ParallelDomain<3> domain(*world, grid(2), 0.10);
+  domain.distribute(p);  // by count
+  const auto work = [&] {
+    double w = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) w += p.kind[i] == ParticleKind::Fluid ? 4e-6 : 1e-6;
+    return w;
+  };
+  const auto imbalance = [&] {
+    const double w = work();
+    const std::vector<std::int64_t> each = world->all_gather(std::llround(w * 1e6));
+    return load_balance(each).imbalance;
+  };
+  const double by_count = imbalance();
+  int rebalances = 0;
+  for (int round = 0; round < 8; ++round) {
+    const std::string log = domain.rebalance_if_needed(p, 0.1 * round, round, work());
+    rebalances += !log.empty();
+    if (!log.empty() && world->rank() == 0) std::printf("%s\n", log.c_str());
+    std::size_t strays = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) strays += domain.decomposition().owner_of(p.position[i]) != world->rank();
+    EXPECT_EQ(strays, 0u) << "round " << round;
+  }
+  // The bisection cuts between layers of cells: balance to the threshold
+  // plus the miss of a cut (decomposition's own test bounds it; about 5 % here).
+  EXPECT_LE(imbalance(), 0.15) << "by count it was " << by_count;
+  if (world->size() > 1 && by_count > 0.15) {
+    EXPECT_GE(rebalances, 1);
+  }
+  EXPECT_EQ(world->sum(static_cast<std::int64_t>(p.size())), 16000);
+  std::int64_t id_sum = 0;
+  for (std::uint32_t id : p.id) id_sum += id;
+  EXPECT_EQ(world->sum(id_sum), std::int64_t{16000} * 15999 / 2);
 }
 
 // Bed friction's water columns (parallel/bed_column_reduction.hpp): each
