@@ -251,7 +251,9 @@ TEST(ParallelHalo, MdbcReachFollowsTheNormalsAxisByAxis) {
   const HaloReach<3> r = mdbc_halo_reach<3>(shape, walls, fixed);
   for (int a = 0; a < 3; ++a) EXPECT_EQ(r.cells[a], 2);
   EXPECT_EQ(r.fluid_cells[0], 2 + 2 + 2);  // 0.05 m: one whole cell, and one for the rounding
-  EXPECT_EQ(r.fluid_cells[1], 2);          // no normal along y
+  // No normal along y: the ghost nodes stay in their walls' cells, but the
+  // search around them reaches 2 cells along y (a wall at the halo's edge).
+  EXPECT_EQ(r.fluid_cells[1], 2 + 0 + 2);
   EXPECT_EQ(r.fluid_cells[2], 2 + 3 + 2);  // 0.12 m: 2.4 cells, at most 3
   // The floor's wall (id 1) on a body: its 0.12 m on every axis.
   const MovingReferences moving = MovingReferences::from({{1u, Point3{0, 0, 0}}});

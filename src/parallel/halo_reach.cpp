@@ -25,11 +25,17 @@ HaloReach<D> mdbc_halo_reach(const CellGridShape<D>& shape, const MdbcWallFields
   }
   HaloReach<D> r = search_halo_reach<D>(shape);
   for (int a = 0; a < D; ++a) {
-    if (offset[a] == 0) continue;  // x + 0 is x: the ghost nodes stay in their walls' cells
     // A point moved by w cells changes its cell by at most ceil(w) cells;
     // floor(w + 1e-9) + 1 is that with room for the rounding of x + normal.
+    // Where no normal has a component along a, x + 0 is x: the ghost nodes
+    // stay in their walls' cells along a.
     const double w = offset[a] * shape.inv_cell_size;
-    r.fluid_cells[a] += static_cast<int>(std::floor(w + 1e-9)) + 1 + shape.reach;
+    const int ghost = offset[a] == 0 ? 0 : static_cast<int>(std::floor(w + 1e-9)) + 1;
+    // The search around the ghost node reaches `reach` cells along every
+    // axis, also those the normals have no component along: a floor's wall
+    // at the halo's side edge extrapolates from the fluid up to `reach`
+    // cells beyond it sideways.
+    r.fluid_cells[a] += ghost + shape.reach;
   }
   return r;
 }

@@ -34,7 +34,7 @@ HaloReach<D> search_halo_reach(const CellGridShape<D>& shape);
 /// The halo of an mDBC run: the search's, and the fluid along axis a within
 /// reach + g_a + reach cells, g_a the most cells a ghost node can lie from
 /// its wall particle's cell along a (0 where no normal has a component
-/// along a: a floor's normals widen the halo only vertically). Fixed walls
+/// along a; the search around the ghost node still reaches along a). Fixed walls
 /// count their normals' components; a moving wall's normal turns with its
 /// body, so it counts its length on every axis. From the per-id tables,
 /// which every rank holds whole (the reference normals, the moving ids):
