@@ -170,12 +170,14 @@ void CpuBackend<D>::extrapolate_walls(const PhysicsParams<D>& params) {
   const bool parallel = parallel_ && halo_.size() == p.size();
   if (parallel_ && !parallel) throw std::logic_error("extrapolate_walls before a parallel sort");
   if (parallel) {
-    // A halo copy of a moving wall has the normal this rank last turned for
-    // it (if ever): turn it with its body now, as its owner did in
-    // move_boundaries.
+    // A halo copy of a moving wall, and a moving wall that migrated here
+    // since this rank's move_boundaries, have the normal this rank last
+    // turned for them (if ever): turn every moving wall with its body now,
+    // as its owner did in move_boundaries (the same transform, the same
+    // bits for those turned already).
 #pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
     for (std::int64_t i = 0; i < n; ++i)
-      if (halo_[i] != 0 && p.kind[i] == ParticleKind::MovingBound) turn_wall_normal(static_cast<std::size_t>(i));
+      if (p.kind[i] == ParticleKind::MovingBound) turn_wall_normal(static_cast<std::size_t>(i));
   }
   const WallInput<D> in{p.position.data(), p.velocity.data(), p.density.data(), p.kind.data(),
                         p.id.data(), walls.normal_by_id.data(),
