@@ -4,6 +4,8 @@
 // particles have (brute force over all pairs).
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -239,8 +241,9 @@ TEST(ParallelHalo, FluidReachesFartherThanWallsWhereAsked) {
 
 // The mDBC reach: per axis, the search's reach twice plus the cells a ghost
 // node can lie from its wall (a point moved by w cells moves by at most
-// ceil(w) cells; one more on a whole w, for the rounding of x + normal); an
-// axis no normal has a component along stays the search's; a moving wall's
+// ceil(w) cells; one more on a whole w, for the rounding of x + normal); on
+// an axis no normal has a component along, the search's reach twice (the
+// search around the ghost node reaches along it too); a moving wall's
 // normal counts its length on every axis (its body may turn it).
 TEST(ParallelHalo, MdbcReachFollowsTheNormalsAxisByAxis) {
   const CellGridShape<3> shape = grid_for<3>(0.1, 2);  // cells of 0.05
@@ -261,6 +264,74 @@ TEST(ParallelHalo, MdbcReachFollowsTheNormalsAxisByAxis) {
   EXPECT_EQ(m.fluid_cells[0], 2 + 3 + 2);
   EXPECT_EQ(m.fluid_cells[1], 2 + 3 + 2);
   EXPECT_EQ(m.fluid_cells[2], 2 + 3 + 2);
+}
+
+// The mDBC reach against brute force: a rank's own particles read the
+// walls within `cells` of its box, and each of those walls takes its state
+// from the fluid in the cells within the search's reach of its ghost node's
+// cell (backends/wall_extrapolation.hpp). Every such fluid particle must be
+// the rank's own or in its fluid halo, for walls anywhere with normals of
+// every direction and length up to 3 cells, floors' normals (one axis
+// only) among them or alone, 2D and 3D, reach 1 and 2, 3 ranks.
+template <int D>
+void check_mdbc_reach_by_brute_force(int reach, unsigned seed, bool floors_only) {
+  const CellGridShape<D> shape = grid_for<D>(0.1, reach);
+  const std::vector<Vec<D>> x = dam_break_cloud<D>(D == 2 ? 6000 : 12000, seed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  MdbcWallFields<D> walls;
+  walls.reference_normal_by_id.assign(x.size(), Vec<D>::zero());
+  std::vector<bool> wall(x.size());
+  const double cell = 1 / shape.inv_cell_size;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    wall[i] = u(rng) < -0.4;  // 30 %
+    if (!wall[i]) continue;
+    Vec<D>& n = walls.reference_normal_by_id[i];
+    if (floors_only || u(rng) < 0) {
+      n[D - 1] = 3 * cell * std::fabs(u(rng));  // a floor's: vertical only
+    } else {
+      for (int a = 0; a < D; ++a) n[a] = 3 * cell * u(rng) / std::sqrt(double(D));
+    }
+  }
+  const HaloReach<D> r = mdbc_halo_reach<D>(shape, walls, MovingReferences{});
+  const Decomposition<D> d = bisect<D>(shape, 3, local_axis_counts<D>(shape, x));
+  const auto cell_of = [&](const Vec<D>& p) {
+    std::array<int, D> c;
+    for (int a = 0; a < D; ++a) c[static_cast<std::size_t>(a)] = shape.coordinate(p[a], a);
+    return c;
+  };
+  std::vector<std::array<int, D>> cells(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) cells[i] = cell_of(x[i]);
+  std::size_t read = 0, missing = 0;
+  for (const CellBox<D>& box : d.boxes) {
+    for (std::size_t w = 0; w < x.size(); ++w) {
+      if (!wall[w] || box.contains(cells[w].data()) || !box.near(cells[w].data(), r.cells)) continue;
+      Vec<D> ghost;
+      for (int a = 0; a < D; ++a) ghost[a] = x[w][a] + walls.reference_normal_by_id[w][a];
+      const std::array<int, D> g = cell_of(ghost);
+      for (std::size_t f = 0; f < x.size(); ++f) {
+        if (wall[f]) continue;
+        bool searched = true;
+        for (int a = 0; a < D; ++a) searched = searched && std::abs(cells[f][static_cast<std::size_t>(a)] - g[static_cast<std::size_t>(a)]) <= reach;
+        if (!searched) continue;
+        ++read;
+        missing += !box.contains(cells[f].data()) && !box.near(cells[f].data(), r.fluid_cells);
+      }
+    }
+  }
+  EXPECT_GT(read, 1000u) << "too few extrapolations read across a box face to test";
+  EXPECT_EQ(missing, 0u) << "of " << read << " fluid particles read by halo walls' extrapolations (D = " << D
+                         << ", reach " << reach << (floors_only ? ", floors only" : "") << ")";
+}
+
+TEST(ParallelHalo, MdbcHaloHoldsAllTheFluidTheHaloWallsExtrapolateFrom) {
+  // Floors only: the normals have no component along x (and y), where the
+  // halo still needs the search around the ghost nodes.
+  for (int reach : {1, 2})
+    for (bool floors_only : {false, true}) {
+      check_mdbc_reach_by_brute_force<2>(reach, 11, floors_only);
+      check_mdbc_reach_by_brute_force<3>(reach, 12, floors_only);
+    }
 }
 
 TEST(ParallelHalo, MigrationHandsOverExactlyTheParticlesThatLeftTheBox) {

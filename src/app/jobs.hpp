@@ -25,7 +25,7 @@ struct RunOptions {
   bool overwrite = false;
   bool resume = false;     // continue the run in output_dir from its checkpoint
   bool quiet = false;      // no progress output on the terminal
-  double rebalance = 0.10; // parallel runs: new decomposition when max / mean - 1 of the ranks' loads exceeds it
+  double rebalance = 0.10; // parallel runs: new decomposition when max / mean - 1 of the ranks' work exceeds it
   // Parallel runs: "collective" (every rank writes its particles into each
   // snapshot and checkpoint, parallel HDF5), "gather" (rank 0 gathers and
   // writes them), "auto" (collective when this build has parallel HDF5).

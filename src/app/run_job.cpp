@@ -431,8 +431,8 @@ int run_dimension(const RunOptions& o, const RunDirectory& dir, RunLog& log,
     sim = std::make_unique<Simulation<D>>(settings, std::move(particles), SolverCounters{}, o.backend, parallel);
   }
   if (mpi.active()) {
-    log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the largest rank holds more than "
-                         "{:.0f} % over the mean; rank 0 read the case; {}",
+    log.line(fmt::format("parallel run: {} ranks x {} threads; rebalanced when the slowest rank's work (its force "
+                         "evaluations over 20 steps) is more than {:.0f} % over the mean; rank 0 read the case; {}",
                          mpi.size(), omp_get_max_threads(), 100 * o.rebalance,
                          collective ? "every rank writes its particles into each snapshot and checkpoint (parallel HDF5; " + output.why + ")"
                                     : "rank 0 gathers the particles and writes the outputs (" + output.why + ")"));

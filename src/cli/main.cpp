@@ -55,8 +55,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--overwrite", run.overwrite, "Allow writing into a non-empty directory");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress bar");
   run_cmd->add_option("--rebalance", run.rebalance,
-                      "Parallel runs (mpirun): recompute the decomposition when the largest rank's particles "
-                      "exceed the mean by more than this fraction (default 0.10)")
+                      "Parallel runs (mpirun): recompute the decomposition when the slowest rank's work (its "
+                      "force evaluations over the last 20 steps) exceeds the mean by more than this fraction "
+                      "(default 0.10)")
       ->check(CLI::Range(0.0, 10.0));
   run_cmd->add_option("--parallel-output", run.parallel_output,
                       "Parallel runs (mpirun): how snapshots and checkpoints are written: collective (every "
