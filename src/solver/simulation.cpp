@@ -293,6 +293,13 @@ double Simulation<D>::time_step(const RateSummary& rates) {
 }
 
 template <int D>
+void Simulation<D>::compute_shifting(double dt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  backend_->compute_shifting(physics_, dt);
+  if (parallel_) balance_work_ += seconds_since(t0);  // a pass over the neighbours: part of the work
+}
+
+template <int D>
 StepReport Simulation<D>::step() {
   const auto start = std::chrono::steady_clock::now();
   const double rates_before = phase_times_.neighbours + phase_times_.forces;
@@ -318,7 +325,7 @@ StepReport Simulation<D>::step() {
     evaluate_rates(nullptr, shifting);
     // Shifting from the corrector's state (DualSPHysics: its interaction),
     // added to the corrector's positions.
-    if (shifting) backend_->compute_shifting(physics_, dt);
+    if (shifting) compute_shifting(dt);
     release_halos();
     backend_->symplectic_corrector(dt, rho0, physics_.mirror_y0);
     if (shifting) backend_->apply_shifting(physics_.mirror_y0);
@@ -327,7 +334,7 @@ StepReport Simulation<D>::step() {
     // previous state (with v^{-1} = v^0 it would apply twice the acceleration).
     const bool euler = counters_.step == 0 ||
                        (settings_.verlet_steps > 0 && (counters_.step + 1) % settings_.verlet_steps == 0);
-    if (shifting) backend_->compute_shifting(physics_, dt);
+    if (shifting) compute_shifting(dt);
     release_halos();
     backend_->verlet_step(dt, euler, rho0, physics_.mirror_y0);
     if (shifting) backend_->apply_shifting(physics_.mirror_y0);

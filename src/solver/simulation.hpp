@@ -179,6 +179,8 @@ class Simulation {
   void check_parallel_support() const;
   void start_parallel(const MpiContext& mpi, double rebalance_threshold);
   void place_boundaries(double t);
+  /// Shifting's pass, its seconds counted in a parallel rank's work.
+  void compute_shifting(double dt);
   const CellGridShape<D>& grid_shape() const { return grid_shape_; }
   double time_step(const RateSummary& rates);
   /// The rates at the present state. In a parallel run the halo copies are
@@ -217,7 +219,8 @@ class Simulation {
   ExchangeStats exchange_;
   // A parallel run's load is each rank's work: the seconds of its force
   // evaluations (the neighbour sort and the rates, less bed friction's
-  // exchange), summed over a window of steps and compared at its end.
+  // exchange) and of shifting's pass, summed over a window of steps and
+  // compared at its end.
   static constexpr int kBalanceWindow = 20;  // steps
   double balance_work_ = 0, column_seconds_ = 0;
   int balance_steps_ = 0;
