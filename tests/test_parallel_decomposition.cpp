@@ -140,6 +140,14 @@ TEST(ParallelDecomposition, MoreRanksThanOccupiedCellsLeavesSomeEmpty) {
   EXPECT_EQ(cells, shape.cell_count());
 }
 
+/// Each rank's own particles (indices into p), in increasing index.
+template <int D>
+std::vector<std::vector<std::uint32_t>> own_by_rank(const Decomposition<D>& d, const std::vector<Vec<D>>& p) {
+  std::vector<std::vector<std::uint32_t>> own(static_cast<std::size_t>(d.ranks()));
+  for (std::uint32_t i = 0; i < p.size(); ++i) own[static_cast<std::size_t>(d.owner_of(p[i]))].push_back(i);
+  return own;
+}
+
 template <int D>
 void check_halos(int ranks, int reach) {
   const double support = 0.1;
@@ -147,8 +155,7 @@ void check_halos(int ranks, int reach) {
   const std::vector<Vec<D>> p = dam_break_cloud<D>(D == 2 ? 3000 : 4000, 9);
   const Decomposition<D> d = bisect<D>(shape, ranks, local_axis_counts<D>(shape, p));
   // Each rank's own particles, and what the others send it.
-  std::vector<std::vector<std::uint32_t>> own(static_cast<std::size_t>(ranks));
-  for (std::uint32_t i = 0; i < p.size(); ++i) own[static_cast<std::size_t>(d.owner_of(p[i]))].push_back(i);
+  const std::vector<std::vector<std::uint32_t>> own = own_by_rank(d, p);
   std::vector<std::set<std::uint32_t>> halo(static_cast<std::size_t>(ranks));
   for (int r = 0; r < ranks; ++r) {
     std::vector<Vec<D>> mine;
@@ -199,8 +206,7 @@ void check_halo_by_kind(int ranks) {
   HaloReach<D> reach = search_halo_reach<D>(shape);
   for (int a = 0; a < D; ++a) reach.fluid_cells[a] = reach.cells[a] + 1 + 2 * a;  // anisotropic, wider than cells
   const Decomposition<D> d = bisect<D>(shape, ranks, local_axis_counts<D>(shape, p));
-  std::vector<std::vector<std::uint32_t>> own(static_cast<std::size_t>(ranks));
-  for (std::uint32_t i = 0; i < p.size(); ++i) own[static_cast<std::size_t>(d.owner_of(p[i]))].push_back(i);
+  const std::vector<std::vector<std::uint32_t>> own = own_by_rank(d, p);
   std::vector<std::set<std::uint32_t>> halo(static_cast<std::size_t>(ranks));
   for (int r = 0; r < ranks; ++r) {
     std::vector<Vec<D>> mine;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -42,19 +41,6 @@ struct Rows {
 template <class T>
 Rows rows_of(std::string dataset, const T* values, std::size_t rows, std::size_t cols) {
   return {std::move(dataset), hdf5_memory_type<T>(), sizeof(T), values, rows, cols, 0, 0};
-}
-
-std::vector<std::byte> as_bytes(const std::string& text) {
-  std::vector<std::byte> bytes(text.size());
-  if (!text.empty()) std::memcpy(bytes.data(), text.data(), text.size());
-  return bytes;
-}
-
-/// Rank 0's text, on every rank (collective).
-std::string rank0_text(const MpiContext& mpi, const std::string& text) {
-  std::vector<std::byte> bytes = as_bytes(text);
-  mpi.broadcast(bytes);
-  return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 /// Sets each part's first row and the most rows of any rank (collective).
@@ -141,9 +127,9 @@ void write_collectively(const MpiContext& mpi, const std::string& path, std::vec
       std::remove(tmp.c_str());
     }
   }
-  error = rank0_text(mpi, error);
+  error = mpi.broadcast(error);
   if (!error.empty()) throw IoError(error);
-  tmp = rank0_text(mpi, tmp);
+  tmp = mpi.broadcast(tmp);
   error = fill_rows(tmp, parts, piece_bytes);
   if (mpi.sum(error.empty() ? 0 : 1) != 0) {
     if (mpi.rank() == 0) std::remove(tmp.c_str());
@@ -158,7 +144,7 @@ void write_collectively(const MpiContext& mpi, const std::string& path, std::vec
       error = e.what();
     }
   }
-  error = rank0_text(mpi, error);
+  error = mpi.broadcast(error);
   if (!error.empty()) throw IoError(error);
 }
 
@@ -199,7 +185,7 @@ void write_checkpoint_collectively(const MpiContext& mpi, const std::string& pat
     consistent = consistent && array.values.size() == array.rows * array.cols;
   }
   for (const auto& entry : rows.integer_arrays) layout += "i" + entry.first + ";";
-  consistent = consistent && rank0_text(mpi, layout) == layout;
+  consistent = consistent && mpi.broadcast(layout) == layout;
   if (mpi.sum(consistent ? 0 : 1) != 0)
     throw std::logic_error("write_checkpoint_collectively: the ranks' arrays differ in names or columns, or hold scalars");
   std::vector<Rows> parts;

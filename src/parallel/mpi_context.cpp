@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -227,6 +228,13 @@ void MpiContext::broadcast(std::vector<std::byte>& bytes) const {
 #else
   (void)bytes;
 #endif
+}
+
+std::string MpiContext::broadcast(const std::string& text) const {
+  std::vector<std::byte> bytes(text.size());
+  if (!text.empty()) std::memcpy(bytes.data(), text.data(), text.size());
+  broadcast(bytes);
+  return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 namespace {

@@ -49,6 +49,8 @@ class MpiContext {
   /// Every rank gets rank 0's bytes (its `bytes` are replaced); sent in
   /// pieces of at most 1 GiB, so any size goes.
   void broadcast(std::vector<std::byte>& bytes) const;
+  /// Rank 0's `text`, on every rank (collective).
+  std::string broadcast(const std::string& text) const;
   void barrier() const;
   /// Ends every rank of the run (MPI_Abort): a rank that fails must not
   /// leave the others waiting in a collective.

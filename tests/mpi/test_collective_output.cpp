@@ -23,20 +23,31 @@ namespace {
 
 const MpiContext& mpi() { return mpi_world(); }
 
-/// A folder every rank sees: rank 0's, named by its process id.
-std::string shared_folder(const std::string& what) {
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("damsph-" + what + "-" + std::to_string(::getpid()))).string();
-  std::vector<std::byte> bytes(path.size());
-  std::memcpy(bytes.data(), path.data(), path.size());
-  mpi().broadcast(bytes);
-  path.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  if (mpi().rank() == 0) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
+/// A folder every rank sees: rank 0's, named by its process id, made
+/// empty; removed when every rank is done with it (collective both ways).
+struct SharedFolder {
+  std::string path;
+  explicit SharedFolder(const std::string& what)
+      : path(mpi().broadcast((std::filesystem::temp_directory_path() /
+                              ("damsph-" + what + "-" + std::to_string(::getpid()))).string())) {
+    if (mpi().rank() == 0) {
+      std::filesystem::remove_all(path);
+      std::filesystem::create_directories(path);
+    }
+    mpi().barrier();
   }
-  mpi().barrier();
-  return path;
+  ~SharedFolder() {
+    mpi().barrier();
+    if (mpi().rank() == 0) std::filesystem::remove_all(path);
+  }
+  SharedFolder(const SharedFolder&) = delete;
+  SharedFolder& operator=(const SharedFolder&) = delete;
+};
+
+/// No writer's temporary file (`<name>.tmp.<pid>`) is left in `folder`.
+void expect_no_temporary(const std::string& folder) {
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
 /// Particle i of a run of n, the same on every rank.
@@ -94,7 +105,8 @@ const KeyValues unused = {{"RhopOutMin", "700"}};
 
 TEST(MpiCollectiveOutput, SnapshotReadsAsOneProcessesFileOfTheSharesInRankOrder) {
   if (!collective_output_built()) GTEST_SKIP() << "built without parallel HDF5";
-  const std::string folder = shared_folder("collective-snapshot");
+  const SharedFolder shared_folder("collective-snapshot");
+  const std::string& folder = shared_folder.path;
   // One transfer per dataset; then pieces of 100 bytes: several rounds,
   // more on the ranks that hold more.
   for (const std::size_t piece : {collective_piece_bytes, std::size_t{100}}) {
@@ -139,16 +151,13 @@ TEST(MpiCollectiveOutput, SnapshotReadsAsOneProcessesFileOfTheSharesInRankOrder)
     EXPECT_EQ(ga.dataset("kind").string_attribute("codes"), gb.dataset("kind").string_attribute("codes"));
     mpi().barrier();  // every rank has read before the next round replaces the file
   }
-  // No temporary file is left behind.
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
-  mpi().barrier();
-  if (mpi().rank() == 0) std::filesystem::remove_all(folder);
+  expect_no_temporary(folder);
 }
 
 TEST(MpiCollectiveOutput, CheckpointReadsAsOneProcessesFileOfTheSharesInRankOrder) {
   if (!collective_output_built()) GTEST_SKIP() << "built without parallel HDF5";
-  const std::string folder = shared_folder("collective-checkpoint");
+  const SharedFolder shared_folder("collective-checkpoint");
+  const std::string& folder = shared_folder.path;
   const Shares s = shares(700);
   // Each rank's rows: a 3-column real array, a 1-column one, an integer one.
   const auto rows_of = [](const SnapshotData& d) {
@@ -201,13 +210,12 @@ TEST(MpiCollectiveOutput, CheckpointReadsAsOneProcessesFileOfTheSharesInRankOrde
     if (mpi().rank() == 1) rows.real_arrays["position"].cols = 1, rows.real_arrays["position"].rows *= 3;
     EXPECT_THROW(write_checkpoint_collectively(mpi(), folder + "/bad.h5", shared, rows), std::logic_error);
   }
-  mpi().barrier();
-  if (mpi().rank() == 0) std::filesystem::remove_all(folder);
 }
 
 TEST(MpiCollectiveOutput, AFileThatCannotBeMadeFailsOnEveryRankAndLeavesThePreviousOne) {
   if (!collective_output_built()) GTEST_SKIP() << "built without parallel HDF5";
-  const std::string folder = shared_folder("collective-failure");
+  const SharedFolder shared_folder("collective-failure");
+  const std::string& folder = shared_folder.path;
   const Shares s = shares(300);
   // No such folder: rank 0 cannot create the file; every rank hears why.
   const std::string nowhere = folder + "/no-such-folder/part_0000.h5";
@@ -224,10 +232,7 @@ TEST(MpiCollectiveOutput, AFileThatCannotBeMadeFailsOnEveryRankAndLeavesThePrevi
   mpi().barrier();
   EXPECT_THROW(write_snapshot_collectively(mpi(), blocked, s.mine, parameters, unused), IoError);
   EXPECT_TRUE(std::filesystem::is_directory(blocked + "/inside"));
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
-  mpi().barrier();
-  if (mpi().rank() == 0) std::filesystem::remove_all(folder);
+  expect_no_temporary(folder);
 }
 
 }  // namespace
