@@ -200,19 +200,24 @@ TEST(MpiParallelDomain, MigrationAndRebalanceKeepEveryParticleOnce) {
 }
 
 // The load by work: each rank reports the work of its own particles, here
-// a known cost per particle (4 for the water, 1 for a wall, as water costs
-// several walls in the force loop), and the decomposition weighs each
-// particle with its rank's mean. The ranks' work must then come within the
-// threshold's reach of the mean, wherever the walls and the water lie,
-// and every particle stays once.
+// a known cost per particle (1 for a wall, 4 for the water, 10 for the
+// water of the reservoir's back half, as water costs several walls in the
+// force loop and crowded water more), and the decomposition weighs each
+// particle with its rank's mean. Divided by count, the ranks' work is 40-80 %
+// over the mean here; by work it must come within the threshold plus the
+// miss of a cut, and every particle stays once.
 TEST(MpiParallelDomain, RebalanceByWorkEvensTheRanksWork) {
   const ParticleArrays<3> all = global_particles(16000);
   ParticleArrays<3> p = case_on_rank0(all);
-  ParallelDomain<3> domain(*world, grid(2), 0.10);
+  // Cells of 0.02 m (a support of 0.04 m): a cut's miss, half the work of
+  // the layer of cells it falls in, stays a few per cent of a rank's work.
+  const CellGridShape<3> fine = make_grid_shape<3>(Vec<3>{{0, 0, 0}}, Vec<3>{{2.0, 1.0, 0.5}}, 0.04, 2);
+  ParallelDomain<3> domain(*world, fine, 0.10);
   domain.distribute(p);  // by count
   const auto work = [&] {
     double w = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) w += p.kind[i] == ParticleKind::Fluid ? 4e-6 : 1e-6;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      w += p.kind[i] != ParticleKind::Fluid ? 1e-6 : p.position[i][0] < 0.2 ? 10e-6 : 4e-6;
     return w;
   };
   const auto imbalance = [&] {
@@ -231,9 +236,13 @@ TEST(MpiParallelDomain, RebalanceByWorkEvensTheRanksWork) {
     EXPECT_EQ(strays, 0u) << "round " << round;
   }
   // The bisection cuts between layers of cells: balance to the threshold
-  // plus the miss of a cut (decomposition's own test bounds it; about 5 % here).
-  EXPECT_LE(imbalance(), 0.15) << "by count it was " << by_count;
-  if (world->size() > 1 && by_count > 0.15) {
+  // plus the miss of a cut (decomposition's own test bounds it; a few per
+  // cent with these cells).
+  const double by_work = imbalance();  // collective
+  if (world->rank() == 0) std::printf("work imbalance by count %.3f, by work %.3f\n", by_count, by_work);
+  EXPECT_LE(by_work, 0.15) << "by count it was " << by_count;
+  if (world->size() > 1) {
+    EXPECT_GT(by_count, 0.25);  // the test's premise: a count does not divide this work
     EXPECT_GE(rebalances, 1);
   }
   EXPECT_EQ(world->sum(static_cast<std::int64_t>(p.size())), 16000);
