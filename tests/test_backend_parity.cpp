@@ -276,6 +276,52 @@ TEST_P(BackendParity, DamBreak3DMdbcSymmetryPlaneGate) {
   check_parity<3>(GetParam(), c, 100);
 }
 
+/// The friction must act in the parity runs, or their parity says nothing
+/// about it: the same steps without it move the water by more than the
+/// perturbations do (below 2e-8 m/s). Measured: 4.8e-6 m/s (2D, 300 steps)
+/// and 1.8e-6 m/s (3D, 100 steps), the Manning deceleration g n^2 u^2 /
+/// y^(4/3) of water just set moving (u well under 1 m/s) over a few ms;
+/// 1e-7 m/s is a tenth of the smaller and five times the perturbations'.
+template <int D>
+void expect_friction_felt(const LoadedCase& c, int steps) {
+  SolverSettings off = c.settings;
+  off.bed_manning = 0;
+  const Divergence d = divergence(run_case<D>(c, c.settings, "cpu", steps, 2), run_case<D>(c, off, "cpu", steps, 2));
+  EXPECT_GT(d.velocity, 1e-7) << "bed friction did not act";
+  std::printf("[parity cpu] %d steps without the bed friction: max |dv| %.3g m/s\n", steps, d.velocity);
+}
+
+// Bed friction (BedFrictionManning: the columns' two passes) in the shipped
+// 2D dam break, DBC walls: every water column stands on the tank's floor.
+TEST_P(BackendParity, DamBreak2DBedFriction) {
+  LoadedCase c = testing_support::load_case(testing_support::source_path("cases/dambreak-2d.xml"));
+  c.settings.bed_manning = 0.0093;  // the thesis' PVC plain
+  check_parity<2>(GetParam(), c, 300);
+  if (GetParam() == "cpu") expect_friction_felt<2>(c, 300);
+}
+
+// The flood walls of the user guide ("Choosing the walls": mDBC slip mode 1,
+// ViscoBoundFactor 0, bed friction) in 3D with the symmetry plane and the
+// lifting gate: the columns over a plane's 3 x 3 neighbourhoods, the gate's
+// particles (moving: in no column's wall height).
+TEST_P(BackendParity, DamBreak3DFloodWalls) {
+  std::string xml = gated_dam_break_3d();
+  const std::string walls = "bottom | left | right | front | back";
+  ASSERT_NE(xml.find(walls), std::string::npos);
+  xml.replace(xml.find(walls), walls.size(), "bottom | left | right | back");
+  LoadedCase c = testing_support::load_case_text(xml);
+  const double dp = c.settings.dp;
+  testing_support::set_box_tank_normals(c.initial, Point3{dp / 2, -1, dp / 2},
+                                        Point3{0.2 - dp / 2, 0.24 - dp / 2, 1});
+  c.settings.symmetry = true;
+  c.settings.boundary = 2;
+  c.settings.slip_mode = 1;
+  c.settings.visco_bound_factor = 0;
+  c.settings.bed_manning = 0.0093;
+  check_parity<3>(GetParam(), c, 100);
+  if (GetParam() == "cpu") expect_friction_felt<3>(c, 100);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, BackendParity, ::testing::Values("cpu", "cuda"), backend_name);
 
 // Where the CUDA backend cannot run (not compiled in, or no GPU), asking for

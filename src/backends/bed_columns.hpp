@@ -24,6 +24,10 @@
 #include <vector>
 
 #include "neighbors/cell_grid.hpp"
+#include "physics/bed_friction.hpp"
+#include "physics/host_device.hpp"
+#include "physics/parameters.hpp"
+#include "physics/particle_kind.hpp"
 #include "physics/vec.hpp"
 
 namespace damsph {
@@ -47,14 +51,17 @@ struct BedColumnGrid {
       g.ny = std::max(1, static_cast<int>(std::ceil(shape.dims[1] / shape.inv_cell_size / column_size)) + 1);
     return g;
   }
-  std::size_t count() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
+  DAMSPH_HD std::size_t count() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
   /// The column of a point (clamped into the columns).
-  std::size_t column(const Vec<D>& x) const {
-    const int i = std::clamp(static_cast<int>(std::floor((x[0] - origin[0]) / size)), 0, nx - 1);
+  DAMSPH_HD std::size_t column(const Vec<D>& x) const {
+    const int i = clamp_index(static_cast<int>(std::floor((x[0] - origin[0]) / size)), nx);
     int j = 0;
-    if constexpr (D == 3) j = std::clamp(static_cast<int>(std::floor((x[1] - origin[1]) / size)), 0, ny - 1);
+    if constexpr (D == 3) j = clamp_index(static_cast<int>(std::floor((x[1] - origin[1]) / size)), ny);
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
   }
+
+ private:
+  DAMSPH_HD static int clamp_index(int k, int count) { return k < 0 ? 0 : (k >= count ? count - 1 : k); }
 };
 
 /// Every column's sums (one process's, or one rank's before the reduction).
@@ -73,6 +80,74 @@ struct BedColumns {
 /// The fixed-point unit of BedColumns::volume (m^D): 2^-40 of the rest
 /// volume of a fluid particle.
 inline Real bed_volume_unit(Real mass_fluid, Real rho0) { return std::ldexp(mass_fluid / rho0, -40); }
+
+/// What one particle adds to its column (the first pass of the friction,
+/// the same on every backend; the CPU adds serially, the CUDA backend with
+/// atomics: the sums are exact and order-free, so both get the same bits).
+template <int D>
+struct BedColumnEntry {
+  std::size_t column = 0;
+  bool fluid = false, wall = false;  // which of the sums it enters (neither: a moving wall)
+  std::int64_t volume = 0;           // a fluid particle's m / rho in units of bed_volume_unit
+  Real z = 0;                        // its height
+};
+
+template <int D>
+DAMSPH_HD inline BedColumnEntry<D> bed_column_entry(const BedColumnGrid<D>& grid, ParticleKind kind,
+                                                    const Vec<D>& x, Real density, Real mass_fluid,
+                                                    Real unit) {
+  BedColumnEntry<D> e;
+  e.column = grid.column(x);
+  e.z = x[D - 1];
+  if (kind == ParticleKind::Fluid) {
+    e.fluid = true;
+    e.volume = std::llround(mass_fluid / density / unit);
+  } else if (kind == ParticleKind::FixedBound) {
+    e.wall = true;
+  }
+  return e;
+}
+
+/// The summed columns as the friction reads them (the arrays of BedColumns
+/// on the host, their device copies on a GPU).
+struct BedColumnSums {
+  const std::int64_t* volume;
+  const Real* low_water;
+  const Real* top_wall;
+};
+
+/// The friction of one fluid particle at x with velocity v added to acc
+/// (the second pass, the same on every backend); false, acc untouched, if
+/// its column does not stand on a fixed bed. The column stands on a bed
+/// when its lowest water is within the kernel support 2h above its highest
+/// fixed-wall particle; the depth is the fluid's volume per bed area over
+/// the 3 (2D) or 3 x 3 (3D) columns around, those with water.
+template <int D>
+DAMSPH_HD inline bool add_particle_bed_friction(const BedColumnGrid<D>& grid, const BedColumnSums& sums,
+                                                const PhysicsParams<D>& params, Real unit, const Vec<D>& x,
+                                                const Vec<D>& v, Vec<D>& acc) {
+  const std::size_t c = grid.column(x);
+  if (!(sums.low_water[c] - sums.top_wall[c] <= 2 * params.h)) return false;  // not standing on a fixed bed
+  const int nx = grid.nx, ny = grid.ny;
+  const int i = static_cast<int>(c % static_cast<std::size_t>(nx)), j = static_cast<int>(c / static_cast<std::size_t>(nx));
+  std::int64_t sum = 0;  // exact: fixed point
+  int used = 0;
+  for (int dj = (D == 3 ? -1 : 0); dj <= (D == 3 ? 1 : 0); ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      const int ii = i + di, jj = j + dj;
+      if (ii < 0 || ii >= nx || jj < 0 || jj >= ny) continue;
+      const std::size_t cc = static_cast<std::size_t>(jj) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ii);
+      if (sums.volume[cc] > 0) {
+        sum += sums.volume[cc];
+        ++used;
+      }
+    }
+  const Real area = D == 3 ? grid.size * grid.size : grid.size;
+  const Real depth = static_cast<Real>(sum) * unit / (used * area);
+  const Real g = std::sqrt(norm2(params.gravity));
+  acc += manning_acceleration<D>(g, params.bed_friction.manning, depth, v);
+  return true;
+}
 
 /// Adds the other processes' sums to this process's, in place (sum of the
 /// volumes, min of low_water, max of top_wall), in at least the columns

@@ -40,45 +40,24 @@ Real add_bed_friction(const ParticleArrays<D>& p, DerivedFields<D, T>& d, const 
   const std::size_t n = p.size();
   for (std::size_t k = 0; k < n; ++k) {  // serial: O(N), a small part of a step
     if (halo && halo[k]) continue;
-    const std::size_t c = grid.column(p.position[k]);
-    const Real z = p.position[k][D - 1];
-    if (p.kind[k] == ParticleKind::Fluid) {
-      columns.volume[c] += std::llround(params.mass_fluid / p.density[k] / unit);
-      columns.low_water[c] = std::min(columns.low_water[c], z);
-    } else if (p.kind[k] == ParticleKind::FixedBound) {
-      columns.top_wall[c] = std::max(columns.top_wall[c], z);
+    const BedColumnEntry<D> e = bed_column_entry(grid, p.kind[k], p.position[k], p.density[k], params.mass_fluid, unit);
+    if (e.fluid) {
+      columns.volume[e.column] += e.volume;
+      columns.low_water[e.column] = std::min(columns.low_water[e.column], e.z);
+    } else if (e.wall) {
+      columns.top_wall[e.column] = std::max(columns.top_wall[e.column], e.z);
     }
   }
   if (reduce) reduce(columns);
   if (columns.size() != grid.count()) throw std::logic_error("bed friction: the column reduction changed the columns");
-  const Real area = D == 3 ? grid.size * grid.size : grid.size;
-  const Real support = 2 * params.h;
-  const Real g = std::sqrt(norm2(params.gravity));
-  const Real manning = params.bed_friction.manning;
-  const int nx = grid.nx, ny = grid.ny;
+  const BedColumnSums sums{columns.volume.data(), columns.low_water.data(), columns.top_wall.data()};
   Real max_acc = 0;
   const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static) reduction(max : max_acc) if (count >= 4096)
   for (std::int64_t k = 0; k < count; ++k) {
     if (p.kind[k] != ParticleKind::Fluid || (halo && halo[k])) continue;
-    const std::size_t c = grid.column(p.position[k]);
-    if (!(columns.low_water[c] - columns.top_wall[c] <= support)) continue;  // not standing on a fixed bed
-    const int i = static_cast<int>(c % static_cast<std::size_t>(nx)), j = static_cast<int>(c / static_cast<std::size_t>(nx));
-    std::int64_t sum = 0;  // exact: fixed point
-    int used = 0;
-    for (int dj = (D == 3 ? -1 : 0); dj <= (D == 3 ? 1 : 0); ++dj)
-      for (int di = -1; di <= 1; ++di) {
-        const int ii = i + di, jj = j + dj;
-        if (ii < 0 || ii >= nx || jj < 0 || jj >= ny) continue;
-        const std::size_t cc = static_cast<std::size_t>(jj) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(ii);
-        if (columns.volume[cc] > 0) {
-          sum += columns.volume[cc];
-          ++used;
-        }
-      }
-    const Real depth = static_cast<Real>(sum) * unit / (used * area);
     Vec<D> acc = vec_cast<Real>(d.rate[k].acceleration);
-    acc += manning_acceleration<D>(g, manning, depth, p.velocity[k]);
+    if (!add_particle_bed_friction(grid, sums, params, unit, p.position[k], p.velocity[k], acc)) continue;
     d.rate[k].acceleration = vec_cast<T>(acc);
     max_acc = std::max(max_acc, norm(acc));
   }

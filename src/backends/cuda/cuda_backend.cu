@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <cub/device/device_radix_sort.cuh>
 #include <stdexcept>
 #include <utility>
@@ -113,6 +114,9 @@ class CudaBackend final : public Backend<D> {
   }
   template <class Kernel>
   RateSummary rates_with(const PhysicsParams<D>& params, const Kernel& kernel);
+  /// Bed friction (backends/bed_columns.hpp) on the rates just computed:
+  /// the largest acceleration it left on a particle it changed (0: none).
+  Real add_bed_friction(const PhysicsParams<D>& params);
   template <class T>
   void permute(DeviceBuffer<T>& field, DeviceBuffer<T>& scratch, const std::uint32_t* order);
   template <class T>
@@ -142,6 +146,10 @@ class CudaBackend final : public Backend<D> {
   // Shifting: the displacements between compute_shifting and apply_shifting.
   DeviceBuffer<Vec<D>> shift_;
   std::size_t shift_count_ = 0;
+  // Bed friction: the water columns' sums, and the largest acceleration's bits.
+  DeviceBuffer<std::int64_t> bed_volume_;
+  DeviceBuffer<Real> bed_low_water_, bed_top_wall_;
+  DeviceBuffer<unsigned long long> bed_max_acceleration_;
   DeviceBuffer<int> slot_of_mk_;
   // The cell grid and scratch of the sort and the reductions.
   CellGridShape<D> shape_{};
@@ -397,16 +405,64 @@ RateSummary CudaBackend<D>::rates_with(const PhysicsParams<D>& params, const Ker
 }
 
 template <int D>
+Real CudaBackend<D>::add_bed_friction(const PhysicsParams<D>& params) {
+  if (n_ == 0) return 0;
+  // The columns of the solver's whole grid (shape_, from sort()), as on the CPU.
+  const BedColumnGrid<D> grid = BedColumnGrid<D>::of(shape_, params.dp);
+  const Real unit = bed_volume_unit(params.mass_fluid, params.eos.rho0);
+  const std::size_t columns = grid.count();
+  if (bed_volume_.size() < columns) {
+    bed_volume_.allocate(columns);
+    bed_low_water_.allocate(columns);
+    bed_top_wall_.allocate(columns);
+  }
+  if (bed_max_acceleration_.empty()) bed_max_acceleration_.allocate(1);
+  cuda::bed_columns_reset_kernel<<<blocks_for(columns, cuda::kBlock), cuda::kBlock>>>(
+      bed_volume_.data(), bed_low_water_.data(), bed_top_wall_.data(), columns);
+  DAMSPH_CUDA_LAUNCHED("bed_columns_reset_kernel");
+  DAMSPH_CUDA_CHECK(cudaMemsetAsync(bed_max_acceleration_.data(), 0, sizeof(unsigned long long)));  // +0.0
+  with_scalar([&](auto scalar) {
+    using S = decltype(scalar);
+    const cuda::DeviceParticles<D, S> p = view<S>();
+    cuda::bed_columns_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(
+        p, grid, params.mass_fluid, unit, bed_volume_.data(), bed_low_water_.data(), bed_top_wall_.data());
+    DAMSPH_CUDA_LAUNCHED("bed_columns_kernel");
+    const BedColumnSums sums{bed_volume_.data(), bed_low_water_.data(), bed_top_wall_.data()};
+    cuda::bed_friction_kernel<D, S><<<blocks_for(n_, cuda::kBlock), cuda::kBlock>>>(
+        p, grid, sums, params, unit, bed_max_acceleration_.data());
+    DAMSPH_CUDA_LAUNCHED("bed_friction_kernel");
+  });
+  unsigned long long bits = 0;
+  bed_max_acceleration_.download(&bits, 1);
+  Real max_acc = 0;
+  static_assert(sizeof bits == sizeof max_acc, "the bits of a double");
+  std::memcpy(&max_acc, &bits, sizeof max_acc);
+  return max_acc;
+}
+
+template <int D>
 RateSummary CudaBackend<D>::compute_rates(const PhysicsParams<D>& params) {
-  if (params.bed_friction.manning > 0)
-    throw std::invalid_argument("bed friction (BedFrictionManning) runs on the CPU backend only so far; use --backend cpu");
+  RateSummary s;
   if (params.pair_precision == PairPrecision::Mixed) {
     if (params.kernel == KernelType::CubicSpline)
-      return rates_with(params, CubicSpline<D, float>::make(params.h));
-    return rates_with(params, WendlandC2<D, float>::make(params.h));
+      s = rates_with(params, CubicSpline<D, float>::make(params.h));
+    else
+      s = rates_with(params, WendlandC2<D, float>::make(params.h));
+  } else if (params.kernel == KernelType::CubicSpline) {
+    s = rates_with(params, CubicSpline<D>::make(params.h));
+  } else {
+    s = rates_with(params, WendlandC2<D>::make(params.h));
   }
-  if (params.kernel == KernelType::CubicSpline) return rates_with(params, CubicSpline<D>::make(params.h));
-  return rates_with(params, WendlandC2<D>::make(params.h));
+  if (params.bed_friction.manning > 0) {
+    // As the CPU backend: the force limit taken again from the largest
+    // acceleration the friction left.
+    const Real max_acc = add_bed_friction(params);
+    if (max_acc > s.max_acceleration) {
+      s.max_acceleration = max_acc;
+      s.min_force_dt = std::min(s.min_force_dt, force_time_step(params.h, max_acc));
+    }
+  }
+  return s;
 }
 
 template <int D>

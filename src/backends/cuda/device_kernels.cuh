@@ -11,6 +11,7 @@
 #include <cub/block/block_reduce.cuh>
 
 #include "backends/backend.hpp"
+#include "backends/bed_columns.hpp"
 #include "backends/particle_rates.hpp"
 #include "backends/shifting_pass.hpp"
 #include "backends/wall_extrapolation.hpp"
@@ -323,6 +324,71 @@ __global__ void flag_exclusions_kernel(DeviceParticles<D, S> p, ExclusionLimits<
   }
   reason[i] = static_cast<std::uint8_t>(why);
   if (why != ExclusionReason::None) atomicAdd(flagged, 1u);
+}
+
+// ---- bed friction (backends/bed_columns.hpp): the CPU's two passes ---------
+
+// The columns' min and max heights by compare-and-swap (there is no double
+// atomicMin); each gives the exact min or max whatever the order.
+__device__ inline void atomic_min_real(Real* address, Real value) {
+  auto* bits = reinterpret_cast<unsigned long long*>(address);
+  unsigned long long old = *bits;
+  while (value < __longlong_as_double(static_cast<long long>(old))) {
+    const unsigned long long seen = atomicCAS(bits, old, static_cast<unsigned long long>(__double_as_longlong(value)));
+    if (seen == old) return;
+    old = seen;
+  }
+}
+
+__device__ inline void atomic_max_real(Real* address, Real value) {
+  auto* bits = reinterpret_cast<unsigned long long*>(address);
+  unsigned long long old = *bits;
+  while (value > __longlong_as_double(static_cast<long long>(old))) {
+    const unsigned long long seen = atomicCAS(bits, old, static_cast<unsigned long long>(__double_as_longlong(value)));
+    if (seen == old) return;
+    old = seen;
+  }
+}
+
+/// The columns' sums as BedColumns starts them: no water, no wall.
+__global__ void bed_columns_reset_kernel(std::int64_t* volume, Real* low_water, Real* top_wall, std::size_t count) {
+  const std::size_t c = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (c >= count) return;
+  volume[c] = 0;
+  low_water[c] = 1e300;
+  top_wall[c] = -1e300;
+}
+
+/// The first pass: each particle into its column (the volumes in fixed
+/// point, so the atomic sum is exact in any order).
+template <int D, class S>
+__global__ void bed_columns_kernel(DeviceParticles<D, S> p, BedColumnGrid<D> grid, Real mass_fluid, Real unit,
+                                   std::int64_t* volume, Real* low_water, Real* top_wall) {
+  static_assert(sizeof(std::int64_t) == sizeof(unsigned long long), "the volumes are summed as 64-bit integers");
+  const std::uint32_t k = thread_index();
+  if (k >= p.n) return;
+  const BedColumnEntry<D> e = bed_column_entry(grid, p.kind[k], p.position[k], p.density[k], mass_fluid, unit);
+  if (e.fluid) {
+    // (two's complement: an unsigned add is the signed one)
+    atomicAdd(reinterpret_cast<unsigned long long*>(volume + e.column), static_cast<unsigned long long>(e.volume));
+    atomic_min_real(low_water + e.column, e.z);
+  } else if (e.wall) {
+    atomic_max_real(top_wall + e.column, e.z);
+  }
+}
+
+/// The second pass: the friction added to each bedded fluid particle's
+/// acceleration; the largest acceleration it left, as the bits of a
+/// non-negative double (which order as unsigned integers), in max_bits.
+template <int D, class S>
+__global__ void bed_friction_kernel(DeviceParticles<D, S> p, BedColumnGrid<D> grid, BedColumnSums sums,
+                                    PhysicsParams<D> params, Real unit, unsigned long long* max_bits) {
+  const std::uint32_t k = thread_index();
+  if (k >= p.n || p.kind[k] != ParticleKind::Fluid) return;
+  Vec<D> acc = vec_cast<Real>(p.acceleration[k]);
+  if (!add_particle_bed_friction(grid, sums, params, unit, p.position[k], p.velocity[k], acc)) return;
+  p.acceleration[k] = vec_cast<S>(acc);
+  atomicMax(max_bits, static_cast<unsigned long long>(__double_as_longlong(norm(acc))));
 }
 
 }  // namespace damsph::cuda
