@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""The volume a breach has passed by time t, over several dp, beside the
+orifice (slot weir) estimate; the convergence check of the Turin breach.
+
+    breach_volumes.py RUN_DIR [RUN_DIR ...] --tmax 0.5 --tolerance 0.05 \
+        --png OUT.png --csv OUT.csv
+
+Each RUN_DIR is a `damsph run` of validation/cases/turin-breach.xml (any dp)
+on which `damsph flow RUN --boxes validation/cases/turin-breach.boxes` has
+written flow/flow_reservoir.csv. The volume passed is the reservoir's loss,
+(N(0) - N(t)) m / rho0 from the fluid particle count of the box (mass, not
+m / rho: the density's compression changes no count), doubled for the
+symmetric half (Symmetry 1: the run is half the breach). The dp, the water
+depth H and the particle mass come from the run's particles.h5 (its header
+attributes and the fluid's top at t = 0).
+
+Orifice estimate (quasi-steady, the level's fall neglected: under 0.5 % of H
+by 0.5 s): a vertical slot of width b = 0.03 m from the floor up, opened from
+the floor by a gate rising at w = 4.421 m/s, discharges through its open
+height a(t) = min(w t, H) as a strip of orifice,
+    Q(t) = Cd b sqrt(2 g) (2/3) (H^1.5 - (H - a)^1.5),
+which is the sharp-crested slot weir Q = (2/3) Cd b sqrt(2 g) H^1.5 once
+a >= H (Henderson 1966, Open Channel Flow, sec. 6.7; Chow 1959 sec. 14-8),
+with Cd = 0.60-0.62 for a sharp slot with side contractions. It ignores the
+start from rest (the water near the breach accelerates over a time of order
+b / sqrt(2 g H) = 0.01 s, small beside 0.5 s), so it bounds the volume from
+above by a few per cent.
+
+Prints, per run: dp, particles across the breach (2 B / dp), H, the volume
+passed by tmax (L, the full breach) and its ratio to the estimate with
+Cd = 0.61; then the relative difference of the two finest dp, and exits 1 if
+it exceeds the tolerance.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import h5py
+
+G = 9.81
+BREACH_WIDTH = 0.03  # m, the laboratory's slot
+GATE_SPEED = 4.421  # m/s, 0.42 m in 0.095 s
+
+
+def read_counts(path):
+    """(time, fluid particles in the box) rows of a damsph flow zone file."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(row for row in f if not row.startswith("#")))
+    header = rows[0]
+    try:
+        t_col = header.index("time [s]")
+        n_col = header.index("particles")
+    except ValueError:
+        sys.exit(f"{path}: expected the columns 'time [s]' and 'particles' of damsph flow, got {header}")
+    return [(float(r[t_col]), int(float(r[n_col]))) for r in rows[1:] if r]
+
+
+def run_geometry(run):
+    """dp, the fluid particle's rest volume m / rho0 and the water depth H of a run
+    (3D: the case's lattice)."""
+    path = os.path.join(run, "particles.h5")
+    if not os.path.exists(path):
+        sys.exit(f"{path}: not found (the initial particles of a damsph run)")
+    with h5py.File(path, "r") as f:
+        if int(f["Header"].attrs["dimension"]) != 3:
+            sys.exit(f"{path}: a 2D run; the breach volumes are of a 3D case")
+        dp = float(f["Header"].attrs["dp"])
+        volume = dp**3  # a fluid particle's m / rho0 (GenCase's lattice: m = rho0 dp^3)
+        kind = f["Particles/kind"][:]
+        z = f["Particles/position"][:, 2]
+        top = float(z[kind == 0].max())
+    return dp, volume, top + dp / 2  # the surface dp/2 above the top particles
+
+
+def orifice_volume(depth, cd, t):
+    """Volume (m3) the slot passes from t = 0 to t by the quasi-steady
+    estimate: the integral of Q(t) above in closed form, with
+    K = (2/3) Cd b sqrt(2 g) and the gate's opening time t_H = H / w:
+    K (H^1.5 t + ((H - w t)^2.5 - H^2.5) / (2.5 w)) while it opens, and
+    K H^1.5 (t - 0.4 t_H) after."""
+    k = cd * BREACH_WIDTH * math.sqrt(2 * G) * 2.0 / 3.0
+    w = GATE_SPEED
+    if w * t < depth:
+        return k * (depth**1.5 * t + ((depth - w * t) ** 2.5 - depth**2.5) / (2.5 * w))
+    return k * depth**1.5 * (t - 0.4 * depth / w)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", help="damsph run directories (with flow/flow_reservoir.csv)")
+    ap.add_argument("--tmax", type=float, default=0.5, help="the time the volumes are compared at (s)")
+    ap.add_argument("--tolerance", type=float, default=0.05, help="the two finest dp's largest relative difference")
+    ap.add_argument("--zone", default="reservoir", help="the flow box whose loss is the breach's volume")
+    ap.add_argument("--half", type=int, default=1, help="1: the runs are symmetric halves (volumes doubled)")
+    ap.add_argument("--png", help="figure: the volume passed against time, each dp and the estimate")
+    ap.add_argument("--csv", help="table of the volumes")
+    args = ap.parse_args()
+
+    results = []
+    for run in args.runs:
+        counts = read_counts(os.path.join(run, "flow", f"flow_{args.zone}.csv"))
+        dp, volume, depth = run_geometry(run)
+        factor = 2.0 if args.half else 1.0
+        n0 = counts[0][1]
+        curve = [(t, (n0 - n) * volume * factor) for t, n in counts]
+        at = [v for t, v in curve if abs(t - args.tmax) <= 1e-6 + 1e-3 * dp]
+        if not at:
+            sys.exit(f"{run}: no snapshot at t = {args.tmax} s (the run's TimeOut must divide it; last {curve[-1][0]})")
+        results.append(dict(run=run, dp=dp, depth=depth, volume=at[0], curve=curve))
+    results.sort(key=lambda r: -r["dp"])
+
+    print(f"breach volume by t = {args.tmax} s (full breach, L); estimate: quasi-steady slot, Cd 0.61")
+    print(f"{'dp (m)':>8} {'across':>6} {'H (m)':>7} {'V (L)':>8} {'estimate (L)':>12} {'V/estimate':>10}  run")
+    for r in results:
+        r["estimate"] = orifice_volume(r["depth"], 0.61, args.tmax)
+        print(f"{r['dp']:8.4f} {BREACH_WIDTH / r['dp']:6.1f} {r['depth']:7.4f} {r['volume'] * 1e3:8.3f} "
+              f"{r['estimate'] * 1e3:12.3f} {r['volume'] / r['estimate']:10.3f}  {r['run']}")
+    status = 0
+    if len(results) >= 2:
+        a, b = results[-2], results[-1]
+        diff = (b["volume"] - a["volume"]) / b["volume"]
+        verdict = "holds" if abs(diff) <= args.tolerance else "FAILS"
+        print(f"the two finest dp ({a['dp']}, {b['dp']}): {diff * 100:+.2f} % (bound {args.tolerance * 100:.0f} %): {verdict}")
+        if abs(diff) > args.tolerance:
+            status = 1
+    if len(results) < 3:
+        print(f"note: {len(results)} dp; the convergence study needs at least three")
+
+    if args.csv:
+        tmp = args.csv + ".tmp"
+        with open(tmp, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["dp [m]", "particles across", "H [m]", f"volume by {args.tmax} s [L]", "estimate Cd 0.61 [L]", "run"])
+            for r in results:
+                w.writerow([r["dp"], BREACH_WIDTH / r["dp"], r["depth"], r["volume"] * 1e3, r["estimate"] * 1e3, r["run"]])
+        os.replace(tmp, args.csv)
+    if args.png:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        for r in results:
+            t = [p[0] for p in r["curve"]]
+            v = [p[1] * 1e3 for p in r["curve"]]
+            ax.plot(t, v, marker="o", ms=3, label=f"dp {r['dp'] * 1e3:g} mm ({BREACH_WIDTH / r['dp']:.0f} across)")
+        h = results[-1]["depth"]
+        ts = [args.tmax * i / 50 for i in range(51)]
+        for cd, style in ((0.60, ":"), (0.62, "--")):
+            ax.plot(ts, [orifice_volume(h, cd, t) * 1e3 for t in ts], "k" + style, lw=1,
+                    label=f"slot estimate, Cd {cd:.2f}")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("volume through the breach (L)")
+        ax.set_title("Turin breach at its physical 3 cm (mDBC)")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        tmp = args.png + ".tmp.png"
+        fig.savefig(tmp, dpi=120)
+        os.replace(tmp, args.png)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
