@@ -9,10 +9,11 @@ Each RUN_DIR is a `damsph run` of validation/cases/turin-breach.xml (any dp)
 on which `damsph flow RUN --boxes validation/cases/turin-breach.boxes` has
 written flow/flow_reservoir.csv. The volume passed is the reservoir's loss,
 (N(0) - N(t)) m / rho0 from the fluid particle count of the box (mass, not
-m / rho: the density's compression changes no count), doubled for the
-symmetric half (Symmetry 1: the run is half the breach). The dp, the water
-depth H and the particle mass come from the run's particles.h5 (its header
-attributes and the fluid's top at t = 0).
+m / rho: the density's compression changes no count; m = rho0 dp^3 on
+GenCase's lattice), doubled for a symmetric half (Symmetry 1: the run is
+half the breach). dp, the water depth H (hswl + dp) and Symmetry come from
+the run's resolved.txt, so the script needs the run's text files only
+(not its snapshots).
 
 Orifice estimate (quasi-steady, the level's fall neglected: under 0.5 % of H
 by 0.5 s): a vertical slot of width b = 0.03 m from the floor up, opened from
@@ -37,8 +38,6 @@ import math
 import os
 import sys
 
-import h5py
-
 G = 9.81
 BREACH_WIDTH = 0.03  # m, the laboratory's slot
 GATE_SPEED = 4.421  # m/s, 0.42 m in 0.095 s
@@ -51,27 +50,35 @@ def read_counts(path):
     header = rows[0]
     try:
         t_col = header.index("time [s]")
-        n_col = header.index("particles")
+        n_col = header.index("particles [-]")
     except ValueError:
-        sys.exit(f"{path}: expected the columns 'time [s]' and 'particles' of damsph flow, got {header}")
+        sys.exit(f"{path}: expected the columns 'time [s]' and 'particles [-]' of damsph flow, got {header}")
     return [(float(r[t_col]), int(float(r[n_col]))) for r in rows[1:] if r]
 
 
 def run_geometry(run):
-    """dp, the fluid particle's rest volume m / rho0 and the water depth H of a run
-    (3D: the case's lattice)."""
-    path = os.path.join(run, "particles.h5")
+    """dp, a fluid particle's rest volume m / rho0, the water depth H and
+    whether the run is a symmetric half, from the run's resolved.txt."""
+    path = os.path.join(run, "resolved.txt")
     if not os.path.exists(path):
-        sys.exit(f"{path}: not found (the initial particles of a damsph run)")
-    with h5py.File(path, "r") as f:
-        if int(f["Header"].attrs["dimension"]) != 3:
+        sys.exit(f"{path}: not found (written by damsph run into its output directory)")
+    values = {}
+    with open(path) as f:
+        for line in f:
+            if "=" in line and not line.startswith("#"):
+                key, value = line.split("=", 1)
+                values[key.strip()] = value.strip()
+    try:
+        if int(values["dimension"]) != 3:
             sys.exit(f"{path}: a 2D run; the breach volumes are of a 3D case")
-        dp = float(f["Header"].attrs["dp"])
-        volume = dp**3  # a fluid particle's m / rho0 (GenCase's lattice: m = rho0 dp^3)
-        kind = f["Particles/kind"][:]
-        z = f["Particles/position"][:, 2]
-        top = float(z[kind == 0].max())
-    return dp, volume, top + dp / 2  # the surface dp/2 above the top particles
+        dp = float(values["dp"])
+        hswl = float(values["hswl"])
+        half = values.get("Symmetry", "0").split()[0] == "1"
+    except (KeyError, ValueError) as e:
+        sys.exit(f"{path}: cannot read dimension, dp, hswl or Symmetry ({e})")
+    # GenCase's hswl is the fluid's top particle minus its lowest; on this
+    # case's lattice those sit dp/2 inside the water's surface and the floor's.
+    return dp, dp**3, hswl + dp, half
 
 
 def orifice_volume(depth, cd, t):
@@ -87,13 +94,25 @@ def orifice_volume(depth, cd, t):
     return k * depth**1.5 * (t - 0.4 * depth / w)
 
 
+def volume_at(curve, t, run):
+    """The volume at time t, linear between the snapshots around it (a
+    snapshot falls at the first step at or after its output time, a fraction
+    of a step late)."""
+    for (t0, v0), (t1, v1) in zip(curve, curve[1:]):
+        if t0 <= t <= t1:
+            return v0 + (v1 - v0) * (t - t0) / (t1 - t0) if t1 > t0 else v1
+    last = curve[-1][0]
+    if abs(last - t) <= 1e-9:
+        return curve[-1][1]
+    sys.exit(f"{run}: the snapshots end at t = {last} s, before {t} s (an unfinished run: --resume it)")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="damsph run directories (with flow/flow_reservoir.csv)")
     ap.add_argument("--tmax", type=float, default=0.5, help="the time the volumes are compared at (s)")
     ap.add_argument("--tolerance", type=float, default=0.05, help="the two finest dp's largest relative difference")
     ap.add_argument("--zone", default="reservoir", help="the flow box whose loss is the breach's volume")
-    ap.add_argument("--half", type=int, default=1, help="1: the runs are symmetric halves (volumes doubled)")
     ap.add_argument("--png", help="figure: the volume passed against time, each dp and the estimate")
     ap.add_argument("--csv", help="table of the volumes")
     args = ap.parse_args()
@@ -101,14 +120,11 @@ def main():
     results = []
     for run in args.runs:
         counts = read_counts(os.path.join(run, "flow", f"flow_{args.zone}.csv"))
-        dp, volume, depth = run_geometry(run)
-        factor = 2.0 if args.half else 1.0
+        dp, volume, depth, half = run_geometry(run)
+        factor = 2.0 if half else 1.0
         n0 = counts[0][1]
         curve = [(t, (n0 - n) * volume * factor) for t, n in counts]
-        at = [v for t, v in curve if abs(t - args.tmax) <= 1e-6 + 1e-3 * dp]
-        if not at:
-            sys.exit(f"{run}: no snapshot at t = {args.tmax} s (the run's TimeOut must divide it; last {curve[-1][0]})")
-        results.append(dict(run=run, dp=dp, depth=depth, volume=at[0], curve=curve))
+        results.append(dict(run=run, dp=dp, depth=depth, volume=volume_at(curve, args.tmax, run), curve=curve))
     results.sort(key=lambda r: -r["dp"])
 
     print(f"breach volume by t = {args.tmax} s (full breach, L); estimate: quasi-steady slot, Cd 0.61")

@@ -7,6 +7,9 @@
 # 2. runs the backend parity tests: the cuda stamp must PASS (not SKIP);
 # 3. runs the 2D dam break through the program on the GPU (snapshots are
 #    written on a host thread while the GPU steps) and checks its outputs;
+#    then the Turin breach at dp 0.015 with the flood walls (mDBC slip mode
+#    1, ViscoBoundFactor 0, bed friction) and compares its volume by 0.5 s
+#    with the CPU's;
 # 4. benchmarks the SPHERIC Test 2 dam break (cases/spheric-dambreak-3d.xml:
 #    Verlet, Wendland, h = 2 dp, Molteni 0.1, alpha 0.02, DBC, CFL 0.2) at
 #    dp 0.02 (114,223 particles) and dp 0.0053 (5,012,923), 100 timed steps
@@ -104,6 +107,34 @@ RUN_OUT=$(mktemp -d)/dambreak-2d
 if run_check run 120 "${DAMSPH[@]}" run cases/dambreak-2d.xml -o "$RUN_OUT" --backend cuda --tmax 0.2 -q; then
   test -f "$RUN_OUT/snapshots/part_0004.h5" || { echo "FAIL: snapshot 4 missing"; FAILED+=(run-snapshots); }
   tail -2 "$RUN_OUT/run.log"
+fi
+
+step "the Turin breach at 3 cm, dp 0.015, flood walls (mDBC slip 1, bed friction) on the GPU"
+# validation/cases/turin-breach.xml to 0.5 s (153,940 particles, 4,688 steps
+# on the CPU): the volume the breach passed, beside the CPU's on the 2-core
+# VM (9.618 L, the full breach; docs/validation.md section 9). A sanity
+# bound of 5 %, not a parity one (the parity is the tests'): the runs part
+# chaotically within a few hundred steps, which moves a volume summed over
+# 0.5 s by about 1 % (the discharge of 0.025 s windows scatters by 6 %
+# about its mean, 20 windows), while a missing wall or friction term moves
+# it by tens of per cent.
+BREACH_OUT=$(mktemp -d)/turin-breach
+if run_check turin-breach 150 "${DAMSPH[@]}" run validation/cases/turin-breach.xml --dp 0.015 -o "$BREACH_OUT" \
+    --backend cuda -q; then
+  tail -2 "$BREACH_OUT/run.log"
+  "${DAMSPH[@]}" flow "$BREACH_OUT" --boxes validation/cases/turin-breach.boxes > /dev/null
+  if command -v python3 > /dev/null; then
+    python3 scripts/breach_volumes.py "$BREACH_OUT" --tmax 0.5 | tee "$BREACH_OUT/volumes.txt"
+    python3 - "$BREACH_OUT/volumes.txt" <<'PY' || FAILED+=(turin-breach-volume)
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if l.strip().startswith("0.0150")]
+v = float(rows[0][3])
+print(f"GPU {v:.3f} L, CPU 9.618 L: {100 * (v / 9.618 - 1):+.2f} %")
+sys.exit(0 if abs(v / 9.618 - 1) <= 0.05 else 1)
+PY
+  else
+    tail -3 "$BREACH_OUT/flow/flow_reservoir.csv"
+  fi
 fi
 
 step "SPHERIC Test 2 benchmark, CUDA (mixed pair precision, the default)"

@@ -12,11 +12,13 @@
 # again; an interrupted run is continued from its checkpoint (--resume).
 # Environment: DAMSPH (default build/release/damsph), BACKEND (cpu or cuda,
 # default cpu), THREADS (default: all cores), LAUNCH (a launcher for the
-# runs, e.g. "mpirun -n 64" on a cluster: docs/parallel.md), TMAX (0.5).
-# Cost (particles at dp 0.015 / 0.0075 / 0.005: 0.15 M / 1.2 M / 3.9 M; steps
-# about 2,600 / 5,200 / 7,800): on the 2-core VM the first takes about
-# 25 min, the second some 7 hours, the third two days: the two finer are a
-# GPU's or a cluster's job.
+# runs, e.g. "mpirun -n 64" on a cluster: docs/parallel.md), TMAX (0.5),
+# BOUNDARY (1: the same particles with DBC walls, for the contrast; default
+# the case's 2, mDBC), DAMSPH_PYTHON (default /usr/bin/python3, with matplotlib).
+# Cost (particles at dp 0.015 / 0.0075 / 0.005: 0.15 M / 0.88 M / 2.6 M;
+# steps 4,688 / about 9,400 / 14,000, 0.75e6 particle-steps/s on the 2-core
+# VM): there the first took 16 min, the second takes about 3 hours, the
+# third 14 hours: the finest is a GPU's or a cluster's job.
 set -euo pipefail
 if [ $# -lt 1 ]; then
   sed -n 2,20p "$0"
@@ -31,11 +33,20 @@ BACKEND=${BACKEND:-cpu}
 TMAX=${TMAX:-0.5}
 CASE=validation/cases/turin-breach.xml
 BOXES=validation/cases/turin-breach.boxes
-PYTHON=${PYTHON:-python3}
+PYTHON=${DAMSPH_PYTHON:-/usr/bin/python3}
 LAUNCH=${LAUNCH:-}
 THREAD_ARGS=()
 [ -n "${THREADS:-}" ] && THREAD_ARGS=(--threads "$THREADS")
 mkdir -p "$OUT"
+if [ -n "${BOUNDARY:-}" ]; then
+  # The same case with another wall model (its normals file is matched by
+  # the end of its name, so the copy's name does not matter).
+  variant=$OUT/turin-breach-boundary$BOUNDARY.xml
+  sed "s|<parameter key=\"Boundary\" value=\"2\"|<parameter key=\"Boundary\" value=\"$BOUNDARY\"|" "$CASE" > "$variant.tmp"
+  grep -q "key=\"Boundary\" value=\"$BOUNDARY\"" "$variant.tmp" || { echo "could not set Boundary $BOUNDARY in $CASE" >&2; exit 1; }
+  mv "$variant.tmp" "$variant"
+  CASE=$variant
+fi
 RUNS=()
 for dp in "${DPS[@]}"; do
   dir=$OUT/dp-$dp

@@ -53,8 +53,8 @@
   otherwise: symplectic, Wendland, h = sqrt(3) dp, artificial viscosity 0.1,
   coefsound 20, CFL 0.2; with Fourtakas density diffusion 0.1 (the
   validation cases' mDBC runs; the thesis used none with DBC).
-  Particles (damsph build): dp 0.015 m 118,707 (58,862 fluid); 0.0075 m
-  and 0.005 m about 7.6 and 25 times more.
+  Particles (damsph build): dp 0.015 m 153,940 (73,770 fluid); 0.0075 m
+  882,192 (566,742); 0.005 m 2,643,390 (1,936,440).
 -->
 <case>
   <casedef>
