@@ -27,7 +27,9 @@
   case has no <normals> and its walls are one layer thick, as the thesis drew
   them; mDBC (Boundary 2, docs/theory.md) needs the walls' surfaces recorded
   for normals and walls about 2h thick, so switching it on means redrawing
-  the walls (validation/cases/ show the form). With DBC the thin sheet on the
+  the walls: validation/cases/turin-breach.xml is this case so redrawn (3-layer
+  walls, the slot's sharp bevelled edge in a 4-dp plate, a wider pit and a
+  shorter plain, for the breach's first 0.5 s; docs/validation.md section 9). With DBC the thin sheet on the
   plain floats about 2.7 dp above the bed and a breach a few particles wide
   passes less water than the physical one (docs/validation.md).
   Redrawn for mDBC, run it with SlipMode 1, ViscoBoundFactor 0 and

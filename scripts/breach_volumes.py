@@ -27,10 +27,11 @@ start from rest (the water near the breach accelerates over a time of order
 b / sqrt(2 g H) = 0.01 s, small beside 0.5 s), so it bounds the volume from
 above by a few per cent.
 
-Prints, per run: dp, particles across the breach (2 B / dp), H, the volume
-passed by tmax (L, the full breach) and its ratio to the estimate with
-Cd = 0.61; then the relative difference of the two finest dp, and exits 1 if
-it exceeds the tolerance.
+Prints, per run: its walls (DBC, mDBC and slip mode), dp, particles across
+the breach (b / dp), H, the volume passed by tmax (L, the full breach) and
+its ratio to the estimate with Cd = 0.61; then, for each wall model, the
+relative difference of its two finest dp, and exits 1 if one exceeds the
+tolerance.
 """
 import argparse
 import csv
@@ -74,11 +75,14 @@ def run_geometry(run):
         dp = float(values["dp"])
         hswl = float(values["hswl"])
         half = values.get("Symmetry", "0").split()[0] == "1"
+        walls = "mDBC" if values.get("Boundary", "1").split()[0] == "2" else "DBC"
     except (KeyError, ValueError) as e:
         sys.exit(f"{path}: cannot read dimension, dp, hswl or Symmetry ({e})")
+    if walls == "mDBC":
+        walls += " slip " + values.get("SlipMode", "1").split()[0]
     # GenCase's hswl is the fluid's top particle minus its lowest; on this
     # case's lattice those sit dp/2 inside the water's surface and the floor's.
-    return dp, dp**3, hswl + dp, half
+    return dp, dp**3, hswl + dp, half, walls
 
 
 def orifice_volume(depth, cd, t):
@@ -120,37 +124,44 @@ def main():
     results = []
     for run in args.runs:
         counts = read_counts(os.path.join(run, "flow", f"flow_{args.zone}.csv"))
-        dp, volume, depth, half = run_geometry(run)
+        dp, volume, depth, half, walls = run_geometry(run)
         factor = 2.0 if half else 1.0
         n0 = counts[0][1]
         curve = [(t, (n0 - n) * volume * factor) for t, n in counts]
-        results.append(dict(run=run, dp=dp, depth=depth, volume=volume_at(curve, args.tmax, run), curve=curve))
-    results.sort(key=lambda r: -r["dp"])
+        results.append(dict(run=run, dp=dp, depth=depth, walls=walls, volume=volume_at(curve, args.tmax, run),
+                            curve=curve))
+    results.sort(key=lambda r: (r["walls"], -r["dp"]))
 
     print(f"breach volume by t = {args.tmax} s (full breach, L); estimate: quasi-steady slot, Cd 0.61")
-    print(f"{'dp (m)':>8} {'across':>6} {'H (m)':>7} {'V (L)':>8} {'estimate (L)':>12} {'V/estimate':>10}  run")
+    print(f"{'walls':>12} {'dp (m)':>8} {'across':>6} {'H (m)':>7} {'V (L)':>8} {'estimate (L)':>12} {'V/estimate':>10}  run")
     for r in results:
         r["estimate"] = orifice_volume(r["depth"], 0.61, args.tmax)
-        print(f"{r['dp']:8.4f} {BREACH_WIDTH / r['dp']:6.1f} {r['depth']:7.4f} {r['volume'] * 1e3:8.3f} "
+        print(f"{r['walls']:>12} {r['dp']:8.4f} {BREACH_WIDTH / r['dp']:6.1f} {r['depth']:7.4f} {r['volume'] * 1e3:8.3f} "
               f"{r['estimate'] * 1e3:12.3f} {r['volume'] / r['estimate']:10.3f}  {r['run']}")
     status = 0
-    if len(results) >= 2:
-        a, b = results[-2], results[-1]
-        diff = (b["volume"] - a["volume"]) / b["volume"]
-        verdict = "holds" if abs(diff) <= args.tolerance else "FAILS"
-        print(f"the two finest dp ({a['dp']}, {b['dp']}): {diff * 100:+.2f} % (bound {args.tolerance * 100:.0f} %): {verdict}")
-        if abs(diff) > args.tolerance:
-            status = 1
-    if len(results) < 3:
-        print(f"note: {len(results)} dp; the convergence study needs at least three")
+    # The convergence of each wall model's runs: its two finest dp.
+    for walls in sorted({r["walls"] for r in results}):
+        series = [r for r in results if r["walls"] == walls]
+        if len(series) >= 2:
+            a, b = series[-2], series[-1]
+            diff = (b["volume"] - a["volume"]) / b["volume"]
+            verdict = "holds" if abs(diff) <= args.tolerance else "FAILS"
+            print(f"{walls}: the two finest dp ({a['dp']}, {b['dp']}): {diff * 100:+.2f} % "
+                  f"(bound {args.tolerance * 100:.0f} %): {verdict}")
+            if abs(diff) > args.tolerance:
+                status = 1
+        if len(series) < 3:
+            print(f"{walls}: {len(series)} dp; the convergence study needs at least three")
 
     if args.csv:
         tmp = args.csv + ".tmp"
         with open(tmp, "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["dp [m]", "particles across", "H [m]", f"volume by {args.tmax} s [L]", "estimate Cd 0.61 [L]", "run"])
+            w.writerow(["walls", "dp [m]", "particles across", "H [m]", f"volume by {args.tmax} s [L]",
+                        "estimate Cd 0.61 [L]", "run"])
             for r in results:
-                w.writerow([r["dp"], BREACH_WIDTH / r["dp"], r["depth"], r["volume"] * 1e3, r["estimate"] * 1e3, r["run"]])
+                w.writerow([r["walls"], r["dp"], BREACH_WIDTH / r["dp"], r["depth"], r["volume"] * 1e3,
+                            r["estimate"] * 1e3, r["run"]])
         os.replace(tmp, args.csv)
     if args.png:
         import matplotlib
@@ -162,7 +173,8 @@ def main():
         for r in results:
             t = [p[0] for p in r["curve"]]
             v = [p[1] * 1e3 for p in r["curve"]]
-            ax.plot(t, v, marker="o", ms=3, label=f"dp {r['dp'] * 1e3:g} mm ({BREACH_WIDTH / r['dp']:.0f} across)")
+            ax.plot(t, v, marker="o", ms=3,
+                    label=f"{r['walls']}, dp {r['dp'] * 1e3:g} mm ({BREACH_WIDTH / r['dp']:.0f} across)")
         h = results[-1]["depth"]
         ts = [args.tmax * i / 50 for i in range(51)]
         for cd, style in ((0.60, ":"), (0.62, "--")):
@@ -170,7 +182,7 @@ def main():
                     label=f"slot estimate, Cd {cd:.2f}")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("volume through the breach (L)")
-        ax.set_title("Turin breach at its physical 3 cm (mDBC)")
+        ax.set_title("Turin breach at its physical 3 cm")
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
         fig.tight_layout()

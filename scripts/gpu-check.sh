@@ -124,11 +124,10 @@ if run_check turin-breach 150 "${DAMSPH[@]}" run validation/cases/turin-breach.x
   tail -2 "$BREACH_OUT/run.log"
   "${DAMSPH[@]}" flow "$BREACH_OUT" --boxes validation/cases/turin-breach.boxes > /dev/null
   if command -v python3 > /dev/null; then
-    python3 scripts/breach_volumes.py "$BREACH_OUT" --tmax 0.5 | tee "$BREACH_OUT/volumes.txt"
-    python3 - "$BREACH_OUT/volumes.txt" <<'PY' || FAILED+=(turin-breach-volume)
-import sys
-rows = [l.split() for l in open(sys.argv[1]) if l.strip().startswith("0.0150")]
-v = float(rows[0][3])
+    python3 scripts/breach_volumes.py "$BREACH_OUT" --tmax 0.5 --csv "$BREACH_OUT/volumes.csv"
+    python3 - "$BREACH_OUT/volumes.csv" <<'PY' || FAILED+=(turin-breach-volume)
+import csv, sys
+v = float(list(csv.reader(open(sys.argv[1])))[1][4])  # the run's volume by 0.5 s (L)
 print(f"GPU {v:.3f} L, CPU 9.618 L: {100 * (v / 9.618 - 1):+.2f} %")
 sys.exit(0 if abs(v / 9.618 - 1) <= 0.05 else 1)
 PY
