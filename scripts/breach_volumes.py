@@ -39,6 +39,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_io import BadInput, Table  # noqa: E402
+
 G = 9.81
 BREACH_WIDTH = 0.03  # m, the laboratory's slot
 GATE_SPEED = 4.421  # m/s, 0.42 m in 0.095 s
@@ -46,15 +49,13 @@ GATE_SPEED = 4.421  # m/s, 0.42 m in 0.095 s
 
 def read_counts(path):
     """(time, fluid particles in the box) rows of a damsph flow zone file."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(row for row in f if not row.startswith("#")))
-    header = rows[0]
+    if not os.path.exists(path):
+        sys.exit(f"{path}: not found (damsph flow RUN --boxes validation/cases/turin-breach.boxes writes it)")
     try:
-        t_col = header.index("time [s]")
-        n_col = header.index("particles [-]")
-    except ValueError:
-        sys.exit(f"{path}: expected the columns 'time [s]' and 'particles [-]' of damsph flow, got {header}")
-    return [(float(r[t_col]), int(float(r[n_col]))) for r in rows[1:] if r]
+        table = Table(path)
+        return list(zip(table.numbers("time"), (int(n) for n in table.numbers("particles"))))
+    except BadInput as e:
+        sys.exit(str(e))
 
 
 def run_geometry(run):

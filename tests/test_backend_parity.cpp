@@ -37,6 +37,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "backends/cpu/cpu_backend.hpp"
@@ -208,6 +209,31 @@ std::string gated_dam_break_3d() {
 </execution></case>)";
 }
 
+/// gated_dam_break_3d() cut at the symmetry plane y = 0 (no front wall;
+/// the lattice puts the nearest particles at y = dp/2), Symmetry on.
+LoadedCase gated_half_dam_break_3d() {
+  std::string xml = gated_dam_break_3d();
+  const std::string walls = "bottom | left | right | front | back";
+  const std::size_t at = xml.find(walls);
+  if (at == std::string::npos) throw std::logic_error("gated_dam_break_3d() has no front wall to cut");
+  xml.replace(at, walls.size(), "bottom | left | right | back");
+  LoadedCase c = testing_support::load_case_text(xml);
+  c.settings.symmetry = true;
+  return c;
+}
+
+/// The same half with mDBC walls (slip mode 1, the default): the tank's
+/// normals for the water's region up to the gate (x = 0.2), whose face is
+/// its wall.
+LoadedCase gated_half_mdbc() {
+  LoadedCase c = gated_half_dam_break_3d();
+  const double dp = c.settings.dp;
+  testing_support::set_box_tank_normals(c.initial, Point3{dp / 2, -1, dp / 2},
+                                        Point3{0.2 - dp / 2, 0.24 - dp / 2, 1});
+  c.settings.boundary = 2;
+  return c;
+}
+
 class BackendParity : public ::testing::TestWithParam<std::string> {};
 
 // The shipped 2D dam break: symplectic, Wendland, Fourtakas diffusion.
@@ -236,13 +262,7 @@ std::string backend_name(const ::testing::TestParamInfo<std::string>& param) { r
 // The same case cut at the symmetry plane y = 0 (no front wall; the
 // lattice puts the nearest particles at y = dp/2): the mirror pass.
 TEST_P(BackendParity, DamBreak3DSymmetryPlane) {
-  std::string xml = gated_dam_break_3d();
-  const std::string walls = "bottom | left | right | front | back";
-  ASSERT_NE(xml.find(walls), std::string::npos);
-  xml.replace(xml.find(walls), walls.size(), "bottom | left | right | back");
-  LoadedCase c = testing_support::load_case_text(xml);
-  c.settings.symmetry = true;
-  check_parity<3>(GetParam(), c, 100);
+  check_parity<3>(GetParam(), gated_half_dam_break_3d(), 100);
 }
 
 // mDBC no-slip walls (the extrapolation pass, the wall pairs of the
@@ -262,18 +282,7 @@ TEST_P(BackendParity, DamBreak2DMdbcNoSlipShifting) {
 // mDBC slip mode 1 in 3D with the symmetry plane and the lifting gate: the
 // ghost nodes' mirror pass, a moving wall's normals, the vectorised loops.
 TEST_P(BackendParity, DamBreak3DMdbcSymmetryPlaneGate) {
-  std::string xml = gated_dam_break_3d();
-  const std::string walls = "bottom | left | right | front | back";
-  ASSERT_NE(xml.find(walls), std::string::npos);
-  xml.replace(xml.find(walls), walls.size(), "bottom | left | right | back");
-  LoadedCase c = testing_support::load_case_text(xml);
-  const double dp = c.settings.dp;
-  // The water's region up to the gate (x = 0.2), whose face is its wall.
-  testing_support::set_box_tank_normals(c.initial, Point3{dp / 2, -1, dp / 2},
-                                        Point3{0.2 - dp / 2, 0.24 - dp / 2, 1});
-  c.settings.symmetry = true;
-  c.settings.boundary = 2;
-  check_parity<3>(GetParam(), c, 100);
+  check_parity<3>(GetParam(), gated_half_mdbc(), 100);
 }
 
 /// The friction must act in the parity runs, or their parity says nothing
@@ -305,16 +314,7 @@ TEST_P(BackendParity, DamBreak2DBedFriction) {
 // lifting gate: the columns over a plane's 3 x 3 neighbourhoods, the gate's
 // particles (moving: in no column's wall height).
 TEST_P(BackendParity, DamBreak3DFloodWalls) {
-  std::string xml = gated_dam_break_3d();
-  const std::string walls = "bottom | left | right | front | back";
-  ASSERT_NE(xml.find(walls), std::string::npos);
-  xml.replace(xml.find(walls), walls.size(), "bottom | left | right | back");
-  LoadedCase c = testing_support::load_case_text(xml);
-  const double dp = c.settings.dp;
-  testing_support::set_box_tank_normals(c.initial, Point3{dp / 2, -1, dp / 2},
-                                        Point3{0.2 - dp / 2, 0.24 - dp / 2, 1});
-  c.settings.symmetry = true;
-  c.settings.boundary = 2;
+  LoadedCase c = gated_half_mdbc();
   c.settings.slip_mode = 1;
   c.settings.visco_bound_factor = 0;
   c.settings.bed_manning = 0.0093;
