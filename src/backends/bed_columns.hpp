@@ -4,6 +4,11 @@
 // height: the fluid's volume m / rho, the lowest fluid particle, the highest
 // fixed-wall particle.
 //
+// The two passes' per-particle bodies (a particle's entry into its column;
+// a fluid particle's friction from the summed columns) are here, the same
+// for the CPU backend's loops (backends/cpu/bed_friction_pass.hpp) and the
+// CUDA backend's kernels (backends/cuda/device_kernels.cuh).
+//
 // A parallel run's boxes are cut along z as well as across the plain, so a
 // column's particles may lie on several ranks: each rank sums its own
 // particles (not its halo copies) and the solver combines the ranks' sums

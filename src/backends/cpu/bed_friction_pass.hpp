@@ -1,4 +1,6 @@
-// The bed-friction pass of the CPU backend (physics/bed_friction.hpp): the
+// The bed-friction pass of the CPU backend (physics/bed_friction.hpp; the
+// per-particle bodies of its two loops, which the CUDA backend's kernels run
+// too, are in backends/bed_columns.hpp): the
 // water columns over the bed plane (backends/bed_columns.hpp: cells of dp
 // in x, or x-y in 3D), their depth (the fluid's volume m / rho per bed
 // area, averaged over the 3 or 3 x 3 columns around), whether they stand on
