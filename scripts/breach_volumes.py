@@ -15,8 +15,9 @@ half the breach). dp, the water depth H (hswl + dp) and Symmetry come from
 the run's resolved.txt, so the script needs the run's text files only
 (not its snapshots).
 
-Orifice estimate (quasi-steady, the level's fall neglected: under 0.5 % of H
-by 0.5 s): a vertical slot of width b = 0.03 m from the floor up, opened from
+Orifice estimate (quasi-steady; the level's fall is neglected: 3.2 L of
+the half reservoir's 1.125 m2 by 0.5 s is 3 mm, 0.7 % of H at the end, which
+would lower the estimate by about 0.5 %): a vertical slot of width b = 0.03 m from the floor up, opened from
 the floor by a gate rising at w = 4.421 m/s, discharges through its open
 height a(t) = min(w t, H) as a strip of orifice,
     Q(t) = Cd b sqrt(2 g) (2/3) (H^1.5 - (H - a)^1.5),

@@ -38,7 +38,7 @@
     (x = -0.40 .. 0) across the whole half-width 0.75 m (turin-flat-reduced:
     0.35 m, with a second slope towards the side wall), the slope runs
     0.35 m up to the platform under a layer max(0.10 m, 4 dp) thick. By
-    t = 0.5 s about 3 L (half) have left, the level falls under 0.5 %, and
+    t = 0.5 s 3-5 L (half) have left, the level falls 3-4 mm (1 %), and
     a long wave from the breach has run about 1 m (sqrt(g H) = 2 m/s): the
     water behind the slope only keeps the level. The false floor (mk 3) is
     a shell 5 dp thick vertically (3.8 dp normal to the slope), hollow
