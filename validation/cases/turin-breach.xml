@@ -16,9 +16,11 @@
     plate 4 dp thick (x = 0 .. 4 dp; four layers, so that no particle is
     equally far from its two faces). The laboratory's slot is cut in a
     stainless-steel panel a few mm thick, a sharp-edged slot; a 4-dp plate
-    with a straight slot would be a short channel 2-6 slot widths long at
-    these dp, in which the jet reattaches (a different discharge
-    coefficient at each dp). So the slot has the edge of a standard
+    with a straight slot would be a short channel 2, 1 and 0.7 slot widths
+    long at these dp (6, 3, 2 cm), the range in which a jet goes from
+    springing clear of the walls (a thin-plate orifice, Cd about 0.6) to
+    reattaching (a short tube, about 0.8): a different discharge
+    coefficient at each dp. So the slot has the edge of a standard
     thin-plate orifice: straight for dp/2 behind the upstream face, then
     widening at 45 degrees downstream (the bevel follows the lattice's
     diagonal, dp/(2 sqrt 2) from the particles on either side). The jet
