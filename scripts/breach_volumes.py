@@ -41,7 +41,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_io import BadInput, Table  # noqa: E402
+from report_io import BadInput, Table, read_resolved  # noqa: E402
 
 G = 9.81
 BREACH_WIDTH = 0.03  # m, the laboratory's slot
@@ -65,12 +65,7 @@ def run_geometry(run):
     path = os.path.join(run, "resolved.txt")
     if not os.path.exists(path):
         sys.exit(f"{path}: not found (written by damsph run into its output directory)")
-    values = {}
-    with open(path) as f:
-        for line in f:
-            if "=" in line and not line.startswith("#"):
-                key, value = line.split("=", 1)
-                values[key.strip()] = value.strip()
+    values = read_resolved(path)
     try:
         if int(values["dimension"]) != 3:
             sys.exit(f"{path}: a 2D run; the breach volumes are of a 3D case")

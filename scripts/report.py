@@ -34,7 +34,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_io import NODATA, BadInput, Table, numeric_or_none, read_csv  # noqa: E402
+from report_io import NODATA, BadInput, Table, numeric_or_none, read_csv, read_resolved  # noqa: E402
 from report_figures import (Geometry, embed, embed_bytes, flood_animation, front_grid,  # noqa: E402
                             hazard_crop, hazard_maps)
 
@@ -120,8 +120,7 @@ def summary_run(run, s, header):
         items.append(f"<b>{html.escape(str(header['case_name']))}</b>, {int(header['dimension'])}D")
     resolved = os.path.join(run, "resolved.txt")
     if os.path.exists(resolved):
-        with open(resolved) as f:
-            dp = next((ln.split("=", 1)[1].strip() for ln in f if ln.split("=")[0].strip() == "dp"), None)
+        dp = read_resolved(resolved).get("dp")
         if dp is not None:
             try:
                 items.append("dp = " + s.add("run.dp", float(dp), "m", "resolved.txt") + " m")

@@ -24,6 +24,18 @@ def read_csv(path):
     return header, [r for r in reader]
 
 
+def read_resolved(path):
+    """The settings of a run's resolved.txt (`key = value` lines; '#' lines
+    and blank ones skipped) as a dict of strings."""
+    values = {}
+    with open(path) as f:
+        for line in f:
+            if "=" in line and not line.startswith("#"):
+                key, value = line.split("=", 1)
+                values[key.strip()] = value.strip()
+    return values
+
+
 def bare(name):
     """'time [s]' -> 'time'."""
     return name.split(" [")[0].strip()

@@ -26,7 +26,7 @@ TEST(ValidationTurinBreach, SlotBevelWaterAndFloodWalls) {
   const double dp = c.settings.dp, h = c.settings.h;
   ASSERT_NEAR(dp, kDp, 1e-15);
   const double b = 0.015, t = 4 * dp;  // half-breach, breach plate (x = 0 .. t)
-  const double tol = 1e-9;
+  const double tol = 1e-9;  // lattice nodes are sums of dp multiples: exact to rounding, far below dp
 
   // Per column of the plate (x = (i + 1/2) dp), the slot's widest water and
   // the plate's lowest particle in y, at one height.
