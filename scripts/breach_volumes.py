@@ -32,7 +32,13 @@ Prints, per run: its walls (DBC, mDBC and slip mode), dp, particles across
 the breach (b / dp), H, the volume passed by tmax (L, the full breach) and
 its ratio to the estimate with Cd = 0.61; then, for each wall model, the
 relative difference of its two finest dp, and exits 1 if one exceeds the
-tolerance.
+tolerance. With three dp or more of a wall model it also gives, from its
+three finest, the observed order of convergence, the volume extrapolated to
+dp -> 0 and the fine run's grid convergence index (GCI), by the procedure
+of Celik, Ghia, Roache, Freitas, Coleman and Raad 2008 (J. Fluids Eng.
+130:078001; Roache 1994 for the GCI): what the fine run's volume is
+uncertain by from its resolution, which the two-dp difference alone does
+not say when dp's ratio is small.
 """
 import argparse
 import csv
@@ -108,6 +114,41 @@ def volume_at(curve, t, run):
     sys.exit(f"{run}: the snapshots end at t = {last} s, before {t} s (an unfinished run: --resume it)")
 
 
+def grid_convergence(fine, medium, coarse):
+    """Celik et al. (2008) from three (dp, volume) pairs, finest first:
+    (order p, extrapolated volume, GCI of the fine run as a fraction, s),
+    s = +1 for monotone convergence, -1 for oscillatory; None when the three
+    volumes give no order (two equal, or the iteration for p diverges). For
+    the ratios r21 = dp2 / dp1, r32 = dp3 / dp2, e21 = V2 - V1, e32 = V3 - V2,
+    s = sign(e32 / e21), p solves
+        p = |ln|e32 / e21| + ln((r21^p - s) / (r32^p - s))| / ln r21
+    (by fixed-point iteration, the paper's eq. 3), and
+        V_ext = (r21^p V1 - V2) / (r21^p - 1),
+        GCI_fine = 1.25 |(V1 - V2) / V1| / (r21^p - 1)."""
+    (h1, v1), (h2, v2), (h3, v3) = fine, medium, coarse
+    r21, r32 = h2 / h1, h3 / h2
+    e21, e32 = v2 - v1, v3 - v2
+    if e21 == 0 or e32 == 0 or r21 <= 1 or r32 <= 1:
+        return None
+    s = 1.0 if e32 / e21 > 0 else -1.0
+    p = abs(math.log(abs(e32 / e21))) / math.log(r21)
+    for _ in range(200):
+        q = (r21**p - s) / (r32**p - s)
+        if q <= 0:
+            return None
+        p_new = abs(math.log(abs(e32 / e21)) + math.log(q)) / math.log(r21)
+        if abs(p_new - p) <= 1e-12 * max(1.0, p):
+            p = p_new
+            break
+        p = p_new
+    else:
+        return None
+    if p <= 0 or not math.isfinite(p):
+        return None
+    rp = r21**p
+    return p, (rp * v1 - v2) / (rp - 1), 1.25 * abs((v1 - v2) / v1) / (rp - 1), s
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="damsph run directories (with flow/flow_reservoir.csv)")
@@ -149,6 +190,18 @@ def main():
                 status = 1
         if len(series) < 3:
             print(f"{walls}: {len(series)} dp; the convergence study needs at least three")
+        else:
+            c, m, f = series[-3:]
+            gci = grid_convergence((f["dp"], f["volume"]), (m["dp"], m["volume"]), (c["dp"], c["volume"]))
+            if gci is None:
+                print(f"{walls}: dp {c['dp']}, {m['dp']}, {f['dp']}: no order of convergence "
+                      "(two volumes equal, or none fits the three)")
+            else:
+                p, v_ext, index, sign = gci
+                kind = "monotone" if sign > 0 else "oscillatory"
+                print(f"{walls}: dp {c['dp']}, {m['dp']}, {f['dp']}: {kind} convergence, observed order {p:.3f}, "
+                      f"extrapolated to dp -> 0 {v_ext * 1e3:.3f} L ({v_ext / f['estimate']:.3f} x the estimate), "
+                      f"GCI of dp {f['dp']} {index * 100:.1f} % (Celik et al. 2008)")
 
     if args.csv:
         tmp = args.csv + ".tmp"

@@ -18,11 +18,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `damsph ARGS` (the binary built with the tests, or the command
-/// DAMSPH_TEST_BINARY names: scripts/gpu-bundle.sh) through the shell.
-inline CommandResult run_damsph(const std::string& args) {
-  const char* moved = std::getenv("DAMSPH_TEST_BINARY");
-  const std::string command = std::string(moved && *moved ? moved : DAMSPH_BINARY) + " " + args + " 2>&1";
+/// Runs a shell command line, its stderr with its stdout.
+inline CommandResult run_command(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -32,6 +30,13 @@ inline CommandResult run_damsph(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+/// Runs `damsph ARGS` (the binary built with the tests, or the command
+/// DAMSPH_TEST_BINARY names: scripts/gpu-bundle.sh) through the shell.
+inline CommandResult run_damsph(const std::string& args) {
+  const char* moved = std::getenv("DAMSPH_TEST_BINARY");
+  return run_command(std::string(moved && *moved ? moved : DAMSPH_BINARY) + " " + args);
 }
 
 /// A fresh empty directory for one test, private to this process (two test

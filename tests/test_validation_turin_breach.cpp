@@ -3,20 +3,30 @@
 // coarsest dp, without running it, the particles give the physical 3 cm
 // slot with its 45-degree bevel, every wall particle the water can reach has
 // a ghost node on the water's side, and the case asks for the flood walls.
+// And the study's analysis (scripts/breach_volumes.py) on runs of known
+// volumes: the orifice estimate against a quadrature of its discharge, the
+// observed order and extrapolation of three dp, the two finest dp's check.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <regex>
+#include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "validation_support.hpp"
 
 namespace damsph {
 namespace {
 
+using testing_support::fresh_directory;
 using testing_support::load_case;
+using testing_support::run_command;
 using testing_support::source_path;
+using testing_support::write_text;
 
 constexpr double kDp = 0.015;  // the study's coarsest: the half-breach is one dp
 
@@ -119,6 +129,106 @@ TEST(ValidationTurinBreach, SlotBevelWaterAndFloodWalls) {
   EXPECT_EQ(c.settings.slip_mode, 1);
   EXPECT_EQ(c.settings.visco_bound_factor, 0);
   EXPECT_NEAR(c.settings.bed_manning, 0.0093, 1e-15);
+}
+
+
+// A run folder as breach_volumes.py reads it (resolved.txt, the reservoir's
+// flow file) whose reservoir loses `lost` particles by t = 0.5 s of a
+// symmetric half at dp, water depth H = hswl + dp.
+std::string synthetic_breach_run(const std::string& dir, double dp, double depth, long lost, int boundary) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir + "/flow");
+  write_text(dir + "/resolved.txt", "# synthetic\ndimension = 3\ndp = " + std::to_string(dp) +
+                                        "\nhswl = " + std::to_string(depth - dp) +
+                                        "\nSymmetry = 1 (plane y = 0)\nBoundary = " + std::to_string(boundary) +
+                                        (boundary == 2 ? " (mDBC)\nSlipMode = 1 (wall velocity)\n" : " (DBC)\n"));
+  const long n0 = 2000000;
+  write_text(dir + "/flow/flow_reservoir.csv", "time [s],particles [-]\n0," + std::to_string(n0) + "\n0.25," +
+                                                    std::to_string(n0 - lost / 3) + "\n0.5," +
+                                                    std::to_string(n0 - lost) + "\n");
+  return dir;
+}
+
+// The first number after `label` in the script's output.
+double number_after(const std::string& output, const std::string& label) {
+  const auto at = output.find(label);
+  if (at == std::string::npos) return NAN;
+  std::smatch m;
+  const std::string rest = output.substr(at + label.size());
+  if (!std::regex_search(rest, m, std::regex(R"([-+]?[0-9]+(\.[0-9]+)?)"))) return NAN;
+  return std::stod(m.str());
+}
+
+TEST(BreachVolumesScript, EstimateOrderAndExtrapolationOfKnownVolumes) {
+  if (!std::filesystem::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  const std::string dir = fresh_directory("breach-volumes");
+  // Volumes V(dp) = V0 + C dp^p, p = 1.3, V0 = 6 L, V(0.015) = 9.6 L (the
+  // study's size), each rounded to whole particles of 2 dp^3 (both halves).
+  const double v0 = 6e-3, order = 1.3, c = 3.6e-3 / std::pow(0.015, order), depth = 0.4;
+  std::vector<std::string> runs;
+  std::vector<double> volume;
+  for (const double dp : {0.015, 0.0075, 0.005}) {
+    const long lost = std::lround((v0 + c * std::pow(dp, order)) / (2 * dp * dp * dp));
+    volume.push_back(static_cast<double>(lost) * 2 * dp * dp * dp);
+    runs.push_back(synthetic_breach_run(dir + "/dp-" + std::to_string(dp), dp, depth, lost, 2));
+  }
+  std::string args;
+  for (const auto& r : runs) args += " " + r;
+  const auto r = run_command("/usr/bin/python3 " + source_path("scripts/breach_volumes.py") + args);
+  if (r.output.find("No module named") != std::string::npos) GTEST_SKIP() << r.output;
+  // The two finest differ by 8 %: over the 5 % bound, so it fails.
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAILS"), std::string::npos) << r.output;
+  EXPECT_NEAR(number_after(r.output, "(0.0075, 0.005): "), (volume[2] - volume[1]) / volume[2] * 100, 0.006)
+      << r.output;  // printed to 0.01 %
+
+  // The estimate against Simpson's rule on Q(t) = Cd b sqrt(2g) (2/3)
+  // (H^1.5 - (H - a)^1.5), a = min(w t, H): 2000 panels, the kink at
+  // t = H / w on a panel's edge is not needed (the error, O(panel^1.5) at
+  // the kink, is below 1e-6 L); the script prints it to 0.001 L.
+  const double cd = 0.61, b = 0.03, g = 9.81, w = 4.421, tmax = 0.5;
+  const auto q = [&](double t) {
+    const double a = std::min(w * t, depth);
+    return cd * b * std::sqrt(2 * g) * 2.0 / 3.0 * (std::pow(depth, 1.5) - std::pow(depth - a, 1.5));
+  };
+  const int panels = 2000;
+  double simpson = q(0) + q(tmax);
+  for (int i = 1; i < panels; ++i) simpson += (i % 2 ? 4 : 2) * q(tmax * i / panels);
+  simpson *= tmax / panels / 3;
+  const std::regex row(R"(mDBC slip 1 +0\.0050 +6\.0 +0\.4000 +([0-9.]+) +([0-9.]+))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, row)) << r.output;
+  EXPECT_NEAR(std::stod(m[1].str()), volume[2] * 1e3, 5e-4);
+  EXPECT_NEAR(std::stod(m[2].str()), simpson * 1e3, 6e-4);
+
+  // Celik et al. (2008) recover the order and V0. Rounding each volume to a
+  // whole particle moves it by up to dp^3 (1.25e-7 m3 at dp 0.005, 1/50,000
+  // of it), which changes the differences e21 = V(0.0075) - V(0.005) and
+  // e32 = V(0.015) - V(0.0075) by 0.09 % and 0.18 % at most; p = ln(e32 /
+  // e21) / ln 1.5 + ..., so p moves by up to 0.0067, and V_ext = V1 + (V1 -
+  // V2) / (1.5^p - 1) by up to 6e-6 m3 (0.1 % of V0).
+  EXPECT_NE(r.output.find("monotone convergence"), std::string::npos) << r.output;
+  EXPECT_NEAR(number_after(r.output, "observed order "), order, 0.007) << r.output;
+  EXPECT_NEAR(number_after(r.output, "dp -> 0 "), v0 * 1e3, 6e-3 + 5e-4) << r.output;
+  // GCI = 1.25 |V1 - V2| / V1 / (1.5^p - 1), the true volumes': 15.72 %,
+  // which the roundings above move by under 0.1 %.
+  const double gci = 1.25 * c * (std::pow(0.0075, order) - std::pow(0.005, order)) /
+                     (v0 + c * std::pow(0.005, order)) / (std::pow(1.5, order) - 1) * 100;
+  EXPECT_NEAR(number_after(r.output, "GCI of dp 0.005 "), gci, 0.1) << r.output;
+
+  // Volumes that converge to within 5 %, and one that oscillates: the
+  // check holds, and the convergence is called oscillatory.
+  const std::string close = dir + "/close";
+  std::string close_args;
+  for (const auto& [dp, v] : std::vector<std::pair<double, double>>{{0.015, 7.3e-3}, {0.0075, 7.0e-3}, {0.005, 7.1e-3}})
+    close_args += " " + synthetic_breach_run(close + "/dp-" + std::to_string(dp), dp, depth,
+                                             std::lround(v / (2 * dp * dp * dp)), 1);
+  const auto r2 = run_command("/usr/bin/python3 " + source_path("scripts/breach_volumes.py") + close_args);
+  EXPECT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_NE(r2.output.find("DBC: the two finest"), std::string::npos) << r2.output;
+  EXPECT_NE(r2.output.find("holds"), std::string::npos) << r2.output;
+  EXPECT_NE(r2.output.find("oscillatory convergence"), std::string::npos) << r2.output;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
