@@ -8,8 +8,10 @@
 #   scripts/turin-breach-convergence.sh OUT [DP ...]
 #
 # DP default: 0.015 0.0075 0.005 (2, 4 and 6 particles across the 3 cm; each
-# divides the half-breach 0.015 m). A dp whose flow table exists is not run
-# again; an interrupted run is continued from its checkpoint (--resume).
+# divides the half-breach 0.015 m). A dp whose run has finished is not run
+# again (its flow table is remade if older than the run); an interrupted run
+# is continued from its checkpoint (--resume), even if a flow table was made
+# of its first snapshots meanwhile.
 # Environment: DAMSPH (default build/release/damsph), BACKEND (cpu or cuda,
 # default cpu), THREADS (default: all cores), LAUNCH (a launcher for the
 # runs, e.g. "mpirun -n 64" on a cluster: docs/parallel.md), TMAX (0.5),
@@ -47,12 +49,18 @@ if [ -n "${BOUNDARY:-}" ]; then
   mv "$variant.tmp" "$variant"
   CASE=$variant
 fi
+# A run has finished when its log's last session ended with "finished:".
+finished() {
+  [ -f "$1/run.log" ] && grep -E '^[^ ]+ (finished: |resumed from )' "$1/run.log" | tail -1 | grep -q ' finished: '
+}
 RUNS=()
 for dp in "${DPS[@]}"; do
   dir=$OUT/dp-$dp
   RUNS+=("$dir")
-  if [ -f "$dir/flow/flow_reservoir.csv" ]; then
+  if finished "$dir"; then
     echo "== dp $dp: done earlier ($dir)"
+    [ "$dir/flow/flow_reservoir.csv" -nt "$dir/run.log" ] ||
+      "$DAMSPH" flow "$dir" --boxes "$BOXES" --overwrite > /dev/null
     continue
   fi
   start=$SECONDS
