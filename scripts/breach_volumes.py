@@ -229,7 +229,7 @@ def main():
         ts = [args.tmax * i / 50 for i in range(51)]
         for cd, style in ((0.60, ":"), (0.62, "--")):
             ax.plot(ts, [orifice_volume(h, cd, t) * 1e3 for t in ts], "k" + style, lw=1,
-                    label=f"slot estimate, Cd {cd:.2f}")
+                    label=f"slot estimate, Cd {cd:.2f}, H {h:.4f} m")
         ax.set_xlabel("t (s)")
         ax.set_ylabel("volume through the breach (L)")
         ax.set_title("Turin breach at its physical 3 cm")
