@@ -72,20 +72,37 @@ DAMSPH_HD inline void neighbour_image(const Vec<D>* position, const Vec<D>* velo
 /// visit(j, mirrored) for every candidate j around x in the grid's order,
 /// then, with the symmetry plane y = 0 and x within 2h of it, for the
 /// candidates around x's mirror point (their images, y -> -y, are x's
-/// neighbours across the plane; neighbour_image forms them). Every gather
-/// body (the rates, the mDBC ghost nodes, shifting) visits in this order.
-template <int D, class Visit>
-DAMSPH_HD inline void for_each_candidate_and_image(const CellGridShape<D>& shape, const std::uint32_t* begin,
-                                                   const PhysicsParams<D>& params, const Vec<D>& x,
-                                                   Visit&& visit) {
-  for_each_candidate<D>(shape, begin, x, [&](std::uint32_t j) { visit(j, false); });
+/// neighbours across the plane; neighbour_image forms them), leaving out
+/// the rows of cells [first, last) for which keep_row(first, last) is
+/// false. Every gather body (the rates, the mDBC ghost nodes, shifting)
+/// visits in this order.
+template <int D, class KeepRow, class Visit>
+DAMSPH_HD inline void for_each_candidate_and_image_in_rows(const CellGridShape<D>& shape, const std::uint32_t* begin,
+                                                           const PhysicsParams<D>& params, const Vec<D>& x,
+                                                           KeepRow&& keep_row, Visit&& visit) {
+  const auto around = [&](const Vec<D>& point, bool mirrored) {
+    for_each_candidate_cell_row<D>(shape, point, [&](std::int64_t first, std::int64_t last) {
+      if (!keep_row(first, last)) return;
+      for (std::uint32_t j = begin[first]; j < begin[last]; ++j) visit(j, mirrored);
+    });
+  };
+  around(x, false);
   if constexpr (D == 3) {
     if (params.mirror_y0 && x[1] < 2 * params.h) {
       Vec<D> mirror_point = x;
       mirror_point[1] = -x[1];
-      for_each_candidate<D>(shape, begin, mirror_point, [&](std::uint32_t j) { visit(j, true); });
+      around(mirror_point, true);
     }
   }
+}
+
+/// The same, every row.
+template <int D, class Visit>
+DAMSPH_HD inline void for_each_candidate_and_image(const CellGridShape<D>& shape, const std::uint32_t* begin,
+                                                   const PhysicsParams<D>& params, const Vec<D>& x,
+                                                   Visit&& visit) {
+  for_each_candidate_and_image_in_rows(shape, begin, params, x, [](std::int64_t, std::int64_t) { return true; },
+                                       visit);
 }
 
 /// The rates of particle i. The pair terms are evaluated in the kernel's

@@ -11,6 +11,7 @@
 
 #include "backends/particle_rates.hpp"
 #include "neighbors/cell_grid.hpp"
+#include "neighbors/fluid_cells.hpp"
 #include "physics/mdbc.hpp"
 #include "physics/parameters.hpp"
 #include "physics/particle_kind.hpp"
@@ -18,7 +19,10 @@
 namespace damsph {
 
 /// What the pass reads: the particles' state and the wall normals by id
-/// (normal_count of them: ids at or past it have none).
+/// (normal_count of them: ids at or past it have none); optionally the
+/// grid's fluid bits (neighbors/fluid_cells.hpp), with which the rows of
+/// cells without fluid are not scanned (the same sums: only fluid
+/// neighbours enter them).
 template <int D>
 struct WallInput {
   const Vec<D>* position;
@@ -28,11 +32,13 @@ struct WallInput {
   const std::uint32_t* id;
   const Vec<D>* normal_by_id;
   std::uint32_t normal_count;
+  const std::uint64_t* fluid_cells = nullptr;
 };
 
 /// The sums over the fluid neighbours of the point `ghost` (and, with the
 /// symmetry plane y = 0, over their mirror images: the neighbours of the
-/// ghost's own mirror point), in the cell grid's order. Kernel in double.
+/// ghost's own mirror point), in the cell grid's order (without the rows of
+/// cells that hold no fluid, given p.fluid_cells). Kernel in double.
 template <int D, class Kernel>
 DAMSPH_HD inline GhostSums<D> ghost_sums(const WallInput<D>& p, const CellGridShape<D>& shape,
                                          const std::uint32_t* begin, const PhysicsParams<D>& params,
@@ -50,7 +56,10 @@ DAMSPH_HD inline GhostSums<D> ghost_sums(const WallInput<D>& p, const CellGridSh
     add_ghost_neighbour(sums, dr, kernel.value(r), kernel.gradient_factor(r), params.mass_fluid,
                         p.density[j], vj);
   };
-  for_each_candidate_and_image(shape, begin, params, ghost, visit);
+  const auto keep_row = [&](std::int64_t first, std::int64_t last) {
+    return p.fluid_cells == nullptr || any_fluid_cell(p.fluid_cells, first, last);
+  };
+  for_each_candidate_and_image_in_rows(shape, begin, params, ghost, keep_row, visit);
   return sums;
 }
 

@@ -179,9 +179,12 @@ void CpuBackend<D>::extrapolate_walls(const PhysicsParams<D>& params) {
     for (std::int64_t i = 0; i < n; ++i)
       if (p.kind[i] == ParticleKind::MovingBound) turn_wall_normal(static_cast<std::size_t>(i));
   }
+  // Most wall particles away from the water: their ghost nodes' rows
+  // without fluid are not scanned.
+  mark_fluid_cells(grid_, p.kind.data(), wall_fluid_cells_);
   const WallInput<D> in{p.position.data(), p.velocity.data(), p.density.data(), p.kind.data(),
                         p.id.data(), walls.normal_by_id.data(),
-                        static_cast<std::uint32_t>(walls.normal_by_id.size())};
+                        static_cast<std::uint32_t>(walls.normal_by_id.size()), wall_fluid_cells_.data()};
   const auto run = [&](const auto& kernel) {
     // Reads fluid particles only, writes wall particles only: no race.
 #pragma omp parallel for schedule(dynamic, 256) if (n >= kMinParallelSize)

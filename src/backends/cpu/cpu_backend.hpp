@@ -73,6 +73,7 @@ class CpuBackend final : public Backend<D> {
   CellGrid<D> grid_;
   FastRatesScratch<D> fast_;
   std::vector<Vec<D>> shift_;  // compute_shifting's displacements, per particle
+  std::vector<std::uint64_t> wall_fluid_cells_;  // extrapolate_walls' fluid bits of grid_ (neighbors/fluid_cells.hpp)
   CpuForceLoop force_loop_ = default_cpu_force_loop();
   CellGridShape<D> sort_shape_{};  // the last sort's whole grid (not cut to the occupied cells): bed columns
   std::vector<BodyMotionState> bodies_;  // the last move_boundaries'

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "backends/cpu/rates_loop.hpp"
+#include "neighbors/fluid_cells.hpp"
 #include "physics/kernels.hpp"
 
 namespace damsph {
@@ -44,15 +45,27 @@ inline bool is_fluid(const ParticleKind* kind, std::uint32_t j) { return kind[j]
 static_assert(static_cast<int>(ParticleKind::Fluid) == 0 && sizeof(ParticleKind) == 1,
               "the row filters read fluid as a zero byte of the kind array");
 
-/// Whether any of the cells [first, last) (at most 64) holds fluid.
-inline bool any_fluid_cell(const std::uint64_t* bits, std::int64_t first, std::int64_t last) {
-  const int count = static_cast<int>(last - first);
-  const std::int64_t word = first >> 6;
-  const int offset = static_cast<int>(first & 63);
-  std::uint64_t v = bits[word] >> offset;
-  if (offset + count > 64) v |= bits[word + 1] << (64 - offset);
-  const std::uint64_t mask = count >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1;
-  return (v & mask) != 0;
+/// The cells' fluid bits (neighbors/fluid_cells.hpp) of a sorted grid: 64
+/// cells per word, and one word more (any_fluid_cell may read it).
+template <int D>
+void mark_fluid_cells(const CellGrid<D>& grid, const ParticleKind* kind, std::vector<std::uint64_t>& out) {
+  const std::uint32_t* begin = grid.begin.data();
+  const std::int64_t cells = grid.shape.cell_count();
+  const std::int64_t words = cells / 64 + 2;
+  out.resize(static_cast<std::size_t>(words));
+  std::uint64_t* bits = out.data();
+  const std::int64_t particles = begin[cells];
+#pragma omp parallel for schedule(static) if (particles >= kMinParallelSize)
+  for (std::int64_t w = 0; w < words; ++w) {
+    std::uint64_t v = 0;
+    for (std::int64_t cell = 64 * w; cell < std::min(64 * w + 64, cells); ++cell)
+      for (std::uint32_t j = begin[cell]; j < begin[cell + 1]; ++j)
+        if (is_fluid(kind, j)) {
+          v |= std::uint64_t(1) << (cell - 64 * w);
+          break;
+        }
+    bits[w] = v;
+  }
 }
 
 namespace fast_rates_detail {
@@ -543,23 +556,7 @@ void prepare_fast_rates(const ParticleArrays<D>& p, const CellGrid<D>& grid, con
     d.pressure_term[i] = static_cast<T>(eos.pressure(rho) / (rho * rho));
     for (int a = 0; a < D; ++a) scratch.coordinate[a][i] = p.position[i][a];
   }
-  const ParticleKind* kind = p.kind.data();
-  const std::uint32_t* begin = grid.begin.data();
-  const std::int64_t cells = grid.shape.cell_count();
-  const std::int64_t words = cells / 64 + 2;
-  scratch.fluid_cells.resize(static_cast<std::size_t>(words));
-  std::uint64_t* bits = scratch.fluid_cells.data();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelSize)
-  for (std::int64_t w = 0; w < words; ++w) {
-    std::uint64_t v = 0;
-    for (std::int64_t cell = 64 * w; cell < std::min(64 * w + 64, cells); ++cell)
-      for (std::uint32_t j = begin[cell]; j < begin[cell + 1]; ++j)
-        if (is_fluid(kind, j)) {
-          v |= std::uint64_t(1) << (cell - 64 * w);
-          break;
-        }
-    bits[w] = v;
-  }
+  mark_fluid_cells(grid, p.kind.data(), scratch.fluid_cells);
 }
 
 /// The fields the filter-and-fill reads (the derived ones only with float
